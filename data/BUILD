@@ -1,0 +1,11 @@
+# Data files shipped with the repository.
+# arena_eval/: the original All-in-One evaluation maps, scenarios and
+# published results (see arena_eval/README.md for provenance).
+package(default_visibility = ["//visibility:public"])
+
+filegroup(
+    name = "arena_eval",
+    srcs = glob(["arena_eval/**"]),
+)
+
+exports_files(glob(["arena_eval/**"]))

@@ -1,0 +1,127 @@
+#include "perception/costmap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "absl/strings/str_cat.h"
+
+namespace aio {
+namespace {
+
+constexpr double kInf = 1e20;
+
+// Squared 1-D distance transform of a sampled function (Felzenszwalb and
+// Huttenlocher 2012): out[q] = min_p (q - p)^2 + f[p].
+void DistanceTransform1D(const std::vector<double>& f, std::vector<double>* out,
+                         std::vector<int>* v, std::vector<double>* z) {
+  const int n = static_cast<int>(f.size());
+  int k = 0;
+  (*v)[0] = 0;
+  (*z)[0] = -kInf;
+  (*z)[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    double s;
+    while (true) {
+      const int p = (*v)[k];
+      s = ((f[q] + q * q) - (f[p] + p * p)) / (2.0 * (q - p));
+      if (s > (*z)[k] || k == 0) break;
+      --k;
+    }
+    if (s <= (*z)[k]) {  // k == 0 and the new parabola dominates
+      (*v)[0] = q;
+      (*z)[0] = -kInf;
+      (*z)[1] = kInf;
+      continue;
+    }
+    ++k;
+    (*v)[k] = q;
+    (*z)[k] = s;
+    (*z)[k + 1] = kInf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while ((*z)[k + 1] < q) ++k;
+    const int p = (*v)[k];
+    (*out)[q] = (q - p) * (q - p) + f[p];
+  }
+}
+
+}  // namespace
+
+absl::StatusOr<Costmap> Costmap::Create(
+    const OccupancyGrid& grid, const perception::PerceptionConfig& config) {
+  if (grid.width <= 0 || grid.height <= 0 || !(grid.resolution_m > 0.0) ||
+      grid.occupied.size() != static_cast<size_t>(grid.width) * grid.height) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "costmap: inconsistent grid ", grid.width, "x", grid.height, " at ",
+        grid.resolution_m, " m with ", grid.occupied.size(), " cells"));
+  }
+  if (config.min_distance_m() < 0.0 || config.inflation_m() < 0.0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "perception.min_distance_m = ", config.min_distance_m(),
+        ", inflation_m = ", config.inflation_m(), ": must be >= 0"));
+  }
+  Costmap map;
+  map.grid_ = grid;
+  map.min_distance_m_ = config.min_distance_m();
+  map.inflation_m_ = config.inflation_m();
+  const int w = grid.width, h = grid.height;
+  std::vector<double> sq(static_cast<size_t>(w) * h);
+  for (size_t i = 0; i < sq.size(); ++i) sq[i] = grid.occupied[i] ? 0.0 : kInf;
+  const int n = std::max(w, h);
+  std::vector<double> f(n), d(n), z(n + 1);
+  std::vector<int> v(n);
+  // Columns, then rows (separable squared EDT).
+  f.resize(h);
+  d.resize(h);
+  for (int x = 0; x < w; ++x) {
+    for (int y = 0; y < h; ++y) f[y] = sq[y * w + x];
+    DistanceTransform1D(f, &d, &v, &z);
+    for (int y = 0; y < h; ++y) sq[y * w + x] = d[y];
+  }
+  f.resize(w);
+  d.resize(w);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) f[x] = sq[y * w + x];
+    DistanceTransform1D(f, &d, &v, &z);
+    for (int x = 0; x < w; ++x) sq[y * w + x] = d[x];
+  }
+  map.distance_m_.resize(sq.size());
+  for (size_t i = 0; i < sq.size(); ++i) {
+    map.distance_m_[i] = static_cast<float>(std::sqrt(sq[i]) * grid.resolution_m);
+  }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!grid.occupied[y * w + x]) continue;
+      const bool border = (x > 0 && !grid.occupied[y * w + x - 1]) ||
+                          (x + 1 < w && !grid.occupied[y * w + x + 1]) ||
+                          (y > 0 && !grid.occupied[(y - 1) * w + x]) ||
+                          (y + 1 < h && !grid.occupied[(y + 1) * w + x]);
+      if (border) map.boundary_points_.push_back(grid.CellCenter(x, y));
+    }
+  }
+  return map;
+}
+
+double Costmap::DistanceAt(double x, double y) const {
+  const double gx = (x - grid_.origin_x_m) / grid_.resolution_m - 0.5;
+  const double gy = (y - grid_.origin_y_m) / grid_.resolution_m - 0.5;
+  const int x0 = static_cast<int>(std::floor(gx));
+  const int y0 = static_cast<int>(std::floor(gy));
+  const double fx = gx - x0, fy = gy - y0;
+  const double d00 = CellDistance(x0, y0), d10 = CellDistance(x0 + 1, y0);
+  const double d01 = CellDistance(x0, y0 + 1), d11 = CellDistance(x0 + 1, y0 + 1);
+  const double d = (1 - fy) * ((1 - fx) * d00 + fx * d10) +
+                   fy * ((1 - fx) * d01 + fx * d11);
+  return std::max(0.0, d - 0.5 * grid_.resolution_m);
+}
+
+double Costmap::CellCost(int cx, int cy) const {
+  if (LethalCell(cx, cy)) return 1.0;
+  if (inflation_m_ <= 0.0) return 0.0;
+  const double over = CellDistance(cx, cy) - min_distance_m_;
+  return std::max(0.0, 1.0 - over / inflation_m_);
+}
+
+}  // namespace aio

@@ -1,0 +1,66 @@
+#pragma once
+// The static costmap: the known map, its exact Euclidean distance field and
+// an inflated cost layer (after the ROS costmap_2d convention).
+//
+// A cell is lethal when its centre is closer than min_distance_m to an
+// occupied cell's centre (or occupied itself); its cost decays linearly from
+// 1 at min_distance_m to 0 at min_distance_m + inflation_m.
+
+#include <cstdint>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/geometry.h"
+#include "core/occupancy_grid.h"
+#include "perception/perception_config.pb.h"
+
+namespace aio {
+
+class Costmap {
+ public:
+  // InvalidArgument when the grid is empty or inconsistent, or the config
+  // has negative distances.
+  static absl::StatusOr<Costmap> Create(const OccupancyGrid& grid,
+                                        const perception::PerceptionConfig& config);
+
+  const OccupancyGrid& grid() const { return grid_; }
+  int width() const { return grid_.width; }
+  int height() const { return grid_.height; }
+  double resolution_m() const { return grid_.resolution_m; }
+  double min_distance_m() const { return min_distance_m_; }
+  double inflation_m() const { return inflation_m_; }
+
+  // Distance (m) from the centre of cell (cx, cy) to the nearest occupied
+  // cell centre; 0 for occupied and out-of-bounds cells.
+  double CellDistance(int cx, int cy) const {
+    return grid_.InBounds(cx, cy) ? distance_m_[grid_.Index(cx, cy)] : 0.0;
+  }
+  // Bilinearly interpolated obstacle distance at a world point (m), minus
+  // half a cell so that it approximates the distance to the obstacle's edge.
+  double DistanceAt(double x, double y) const;
+  bool LethalCell(int cx, int cy) const {
+    return CellDistance(cx, cy) < min_distance_m_ || grid_.Occupied(cx, cy);
+  }
+  bool LethalAt(double x, double y) const {
+    int cx, cy;
+    grid_.WorldToCell(x, y, &cx, &cy);
+    return LethalCell(cx, cy);
+  }
+  // Cost in [0, 1]; 1 = lethal.
+  double CellCost(int cx, int cy) const;
+
+  // World coordinates of occupied cells that border free space (the
+  // obstacle outline): the point set that TEB and MPC keep distance from.
+  const std::vector<Vec2>& boundary_points() const { return boundary_points_; }
+
+ private:
+  Costmap() = default;
+
+  OccupancyGrid grid_;
+  double min_distance_m_ = 0.3;
+  double inflation_m_ = 0.2;
+  std::vector<float> distance_m_;
+  std::vector<Vec2> boundary_points_;
+};
+
+}  // namespace aio

@@ -1,0 +1,93 @@
+#pragma once
+// The one interface every local planner implements: model-based (DWA, TEB,
+// MPC), learned (DRL, RLCA, CADRL, in learning/) and trivial baselines.
+//
+// Contract:
+//  - Built only by its factory (see local_planner_registry.h); never
+//    half-built.
+//  - Plan() validates its input once, then calls the private DoPlan(); a
+//    planner may therefore assume a valid input in DoPlan().
+//  - Plan() is called on demand (10 Hz when selected; not at all when not
+//    selected). A planner that was not called for a while must cope: it
+//    keeps warm starts but checks them against the current state.
+//  - An infeasible problem is a result (termination kInfeasible with a safe
+//    command), not an error. Errors are for invalid input only.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
+#include "core/geometry.h"
+#include "core/robot_model.h"
+#include "core/scan.h"
+#include "perception/costmap.h"
+
+namespace aio {
+
+// Everything a local planner may look at, for one call. Pointers are
+// borrowed for the duration of the call and must be non-null.
+struct LocalPlanInput {
+  double time_s = 0.0;            // simulation time of this call
+  Pose2 pose;                     // localized robot pose, world frame
+  Twist velocity;                 // current body velocity
+  const Scan* scan = nullptr;     // sensor scan (robot frame)
+  const Costmap* costmap = nullptr;  // static map, inflated
+  const Path2* global_path = nullptr;  // may be empty (no plan yet)
+  Pose2 subgoal;                  // look-ahead point on the global path
+  Pose2 goal;                     // final goal
+  // Dynamic obstacles known to the planner (tracked or, for CADRL-style
+  // planners, ground truth from the simulator); may be empty.
+  const std::vector<DynamicObstacle>* obstacles = nullptr;
+};
+
+enum class PlanTermination {
+  kOk,           // converged / best sample found
+  kApproximate,  // usable but not converged (iteration limit)
+  kTimeout,      // time budget hit; command is the best so far
+  kInfeasible,   // no admissible command; command is a safe stop
+};
+
+absl::string_view PlanTerminationName(PlanTermination t);
+
+struct LocalPlanResult {
+  Twist command;                 // within the robot's limits
+  std::vector<Pose2> trajectory;  // predicted poses, world frame
+  PlanTermination termination = PlanTermination::kOk;
+  double solve_ms = 0.0;  // wall time of DoPlan, filled by Plan()
+  int iterations = 0;     // solver iterations / samples evaluated
+};
+
+class LocalPlanner {
+ public:
+  virtual ~LocalPlanner() = default;
+
+  // Validates `input`, runs DoPlan and fills `solve_ms`. InvalidArgument
+  // when a pointer is null or a pose is not finite.
+  absl::StatusOr<LocalPlanResult> Plan(const LocalPlanInput& input);
+
+  // Drops warm starts and internal state (new episode).
+  virtual void Reset() {}
+
+  // The label used in results ("dwa", "teb", ...).
+  const std::string& name() const { return name_; }
+  const RobotModel& robot() const { return robot_; }
+
+ protected:
+  LocalPlanner(std::string name, const RobotModel& robot)
+      : name_(std::move(name)), robot_(robot) {}
+
+ private:
+  virtual LocalPlanResult DoPlan(const LocalPlanInput& input) = 0;
+
+  std::string name_;
+  RobotModel robot_;
+};
+
+// Clamps a command to the robot's velocity limits and to what the
+// acceleration limits allow from `current` within `dt_s`.
+Twist ClampToLimits(const Twist& command, const Twist& current,
+                    const RobotModel& robot, double dt_s);
+
+}  // namespace aio
