@@ -1,0 +1,78 @@
+#pragma once
+// Episode results, their per-cell summary, and the CSV files a run writes.
+//
+// episodes.csv has one row per episode; summary.csv one row per
+// (planner, map, agents). A summary depends only on episode rows, so shards
+// run on different machines merge by concatenating their episodes.csv and
+// summarizing again (SummarizeEpisodes).
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+
+namespace aio {
+
+struct EpisodeRow {
+  std::string planner;
+  std::string map;
+  int agents = 0;
+  int world_index = 0;
+  int episode = 0;
+  unsigned long long seed = 0;
+  std::string outcome;  // success / collision / timeout / error
+  int collisions = 0;
+  double path_length_m = 0.0;
+  double travel_time_s = 0.0;
+  int planner_calls = 0;
+  double planner_ms_mean = 0.0;
+  double planner_ms_p50 = 0.0;
+  double planner_ms_p95 = 0.0;
+  double iteration_ms_mean = 0.0;  // whole navigation iteration (perception +
+                                   // global plan + local plan), no physics
+  double iteration_ms_p50 = 0.0;
+  // Share of local-planner calls per planner name, "teb:0.8;drl:0.2"
+  // (a fixed planner is 1.0 of itself; switches record their choices).
+  std::string planner_usage;
+  std::string note;  // error text, when outcome == error
+};
+
+struct SummaryRow {
+  std::string planner;
+  std::string map;
+  int agents = 0;
+  int episodes = 0;
+  double success_rate = 0.0;
+  double collision_free_rate = 0.0;
+  double collisions_per_episode = 0.0;
+  double timeout_rate = 0.0;
+  double path_length_m = 0.0;   // mean over successful episodes
+  double travel_time_s = 0.0;   // mean over successful episodes
+  double planner_ms_p50 = 0.0;  // median over episodes of per-episode p50
+  double planner_ms_p95 = 0.0;  // median over episodes of per-episode p95
+  double iteration_ms_p50 = 0.0;
+};
+
+// Percentile (0..100) by linear interpolation; 0 for an empty input.
+double Percentile(std::vector<double> values, double pct);
+
+// Groups rows by (planner, map, agents) in first-seen order.
+std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows);
+
+std::string EpisodesCsvHeader();
+std::string EpisodeCsvLine(const EpisodeRow& row);
+std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows);
+std::string SummaryToCsv(const std::vector<SummaryRow>& rows);
+
+// Parses an episodes.csv written by EpisodesToCsv (or the partial log).
+// InvalidArgument naming `source`, the line and the column on bad input.
+absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
+    const std::string& text, const std::string& source);
+
+// A fixed-width table for the terminal. When `reference_csv` text is given
+// (data/arena_eval/reference_results.csv), each row is followed by the
+// original system's numbers for the same (map, agents, planner), if any.
+std::string FormatSummaryTable(const std::vector<SummaryRow>& rows,
+                               const std::string& reference_csv);
+
+}  // namespace aio
