@@ -3,6 +3,7 @@ package(default_visibility = ["//visibility:private"])
 
 cc_library(
     name = "results_table",
+    visibility = ["//tests:__subpackages__"],
     srcs = ["results_table.cc"],
     hdrs = ["results_table.h"],
     deps = ["//third_party:absl"],
@@ -15,4 +16,64 @@ cc_test(
         ":results_table",
         "//third_party:gtest_main",
     ],
+)
+
+cc_library(
+    name = "episode_runner",
+    srcs = ["episode_runner.cc"],
+    hdrs = ["episode_runner.h"],
+    deps = [
+        ":results_table",
+        "//perception:costmap",
+        "//planning/local:local_planner_registry",
+        "//planning/navigation:navigation_stack",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:spec_conversions",
+        "//sim",
+        "//third_party:absl",
+    ],
+)
+
+cc_library(
+    name = "experiment_runner",
+    visibility = ["//tests:__subpackages__"],
+    srcs = ["experiment_runner.cc"],
+    hdrs = ["experiment_runner.h"],
+    deps = [
+        ":episode_runner",
+        ":results_table",
+        "//core:file_io",
+        "//core:status_macros",
+        "//perception:costmap",
+        "//planning/local:local_planner_registry",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:experiment_spec_validation",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
+        "//sim",
+        "//third_party:absl",
+        "//third_party:tbb",
+    ],
+)
+
+# Every local planner that experiments can name in a spec.
+PLANNERS = [
+    "//planning/local/straight_line:straight_line_planner",
+    # "//planning/local/dwa:dwa_planner",
+]
+
+cc_binary(
+    name = "run",
+    srcs = ["run_main.cc"],
+    data = [
+        "//data:arena_eval",
+    ] + glob(["specs/*.textproto"]),
+    deps = [
+        ":experiment_runner",
+        "//core:file_io",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:text_spec",
+        "//third_party:absl",
+        "//third_party:absl_flags",
+    ] + PLANNERS,
 )

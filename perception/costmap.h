@@ -60,6 +60,10 @@ class Costmap {
   double min_distance_m_ = 0.3;
   double inflation_m_ = 0.2;
   std::vector<float> distance_m_;
+  // distance_m_ with a one-cell border of zeros (the out-of-bounds value),
+  // so that DistanceAt needs no bounds checks near the map.
+  std::vector<float> padded_distance_m_;
+  double inv_resolution_ = 0.0;
   std::vector<Vec2> boundary_points_;
 };
 

@@ -65,3 +65,12 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_library(
+    name = "spec_conversions",
+    hdrs = ["spec_conversions.h"],
+    deps = [
+        ":experiment_spec_cc_proto",
+        "//core:robot_model",
+    ],
+)

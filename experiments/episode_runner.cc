@@ -1,0 +1,117 @@
+#include "experiments/episode_runner.h"
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <regex>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "planning/local/local_planner_registry.h"
+#include "proto/spec_conversions.h"
+#include "planning/navigation/navigation_stack.h"
+#include "sim/episode.h"
+#include "sim/episode_layout.h"
+#include "sim/world.h"
+
+namespace aio {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now() - t)
+      .count();
+}
+
+EpisodeRow ErrorRow(EpisodeRow row, const absl::Status& status) {
+  row.outcome = "error";
+  row.note = std::string(status.message());
+  return row;
+}
+
+void FillTimings(const std::vector<double>& plan_ms,
+                 const std::vector<double>& iteration_ms, EpisodeRow* row) {
+  row->planner_calls = static_cast<int>(plan_ms.size());
+  double sum_plan = 0.0, sum_iter = 0.0;
+  for (double v : plan_ms) sum_plan += v;
+  for (double v : iteration_ms) sum_iter += v;
+  if (!plan_ms.empty()) {
+    row->planner_ms_mean = sum_plan / plan_ms.size();
+    row->iteration_ms_mean = sum_iter / iteration_ms.size();
+  }
+  row->planner_ms_p50 = Percentile(plan_ms, 50);
+  row->planner_ms_p95 = Percentile(plan_ms, 95);
+  row->iteration_ms_p50 = Percentile(iteration_ms, 50);
+}
+
+}  // namespace
+
+int NominalAgents(const WorldMap& map, const proto::ExperimentSpec& spec) {
+  if (map.scenario.has_value()) {
+    static const std::regex kObs(".*_obs([0-9]+)$");
+    std::smatch m;
+    int n = 0;
+    if (std::regex_match(map.scenario->name, m, kObs) &&
+        absl::SimpleAtoi(m[1].str(), &n)) {
+      return n;
+    }
+    return static_cast<int>(map.scenario->agents.size());
+  }
+  return spec.obstacles().count();
+}
+
+EpisodeRow RunEpisode(const EpisodeContext& ctx,
+                      const proto::LocalPlannerConfig& planner_config,
+                      int episode, uint64_t seed) {
+  const proto::ExperimentSpec& spec = *ctx.spec;
+  EpisodeRow row;
+  row.planner = LocalPlannerLabel(planner_config);
+  row.map = ctx.map->name;
+  row.agents = ctx.agents;
+  row.world_index = ctx.world_index;
+  row.episode = episode;
+  row.seed = seed;
+
+  auto layout = SampleEpisodeLayout(*ctx.map, spec, seed);
+  if (!layout.ok()) return ErrorRow(row, layout.status());
+  auto world = World::Create(spec, ctx.map->grid, *layout, seed);
+  if (!world.ok()) return ErrorRow(row, world.status());
+  auto planner = CreateLocalPlanner(planner_config, RobotModelFromSpec(spec.robot()));
+  if (!planner.ok()) return ErrorRow(row, planner.status());
+  const auto& lidar = spec.lidar();
+  auto nav = NavigationStack::Create(
+      ctx.costmap, spec.perception(), spec.global_planner(),
+      BeamLayout::FromSpan(lidar.num_beams(), lidar.angle_min_rad(),
+                           lidar.angle_span_rad(), lidar.range_max_m()),
+      MixSeed(seed, 0x6e6176));
+  if (!nav.ok()) return ErrorRow(row, nav.status());
+  const Pose2 goal{layout->goal.x(), layout->goal.y(), 0.0};
+  (*nav)->Reset(goal, MixSeed(seed, 0x6e6176));
+
+  EpisodeTracker tracker(spec, *layout);
+  std::vector<double> plan_ms, iteration_ms;
+  World& w = **world;
+  LocalPlanner& p = **planner;
+  while (!tracker.done()) {
+    const auto start = std::chrono::steady_clock::now();
+    const NavigationFrame& frame = (*nav)->Update(
+        w.time_s(), w.robot_pose(), w.robot_velocity(), w.scan(), w.obstacles());
+    auto result = p.Plan(frame.input);
+    iteration_ms.push_back(MsSince(start));
+    if (!result.ok()) return ErrorRow(row, result.status());
+    plan_ms.push_back(result->solve_ms);
+    w.Step(result->command);
+    if (!w.status().ok()) return ErrorRow(row, w.status());
+    tracker.Update(w);
+  }
+  row.outcome = EpisodeOutcomeName(tracker.outcome());
+  row.collisions = tracker.collisions();
+  row.path_length_m = tracker.path_length_m();
+  row.travel_time_s = tracker.time_s();
+  row.planner_usage = absl::StrCat(row.planner, ":1");
+  FillTimings(plan_ms, iteration_ms, &row);
+  return row;
+}
+
+}  // namespace aio

@@ -1,0 +1,37 @@
+#pragma once
+// Runs every (planner, world, episode) of an ExperimentSpec on a thread pool
+// and writes the results folder (see README "Running experiments").
+//
+// Episode k of world w has seed EpisodeSeed(spec.seed, w, k) for every
+// planner, so planners face identical trials, and a row depends only on its
+// seed, never on the thread count or the order of execution.
+
+#include <cstdint>
+#include <string>
+
+#include "absl/status/status.h"
+#include "proto/experiment_spec.pb.h"
+
+namespace aio {
+
+struct RunOptions {
+  std::string out_dir;     // created if missing
+  int threads = 0;         // 0: all cores
+  int episodes = 0;        // > 0 overrides spec.episodes
+  bool resume = false;     // skip episodes in <out_dir>/episodes.partial.csv
+  int shard_index = 0;     // run episodes with index % shard_count == index
+  int shard_count = 1;
+  bool quiet = false;      // no progress line
+  std::string revision;    // recorded in revision.txt
+  std::string spec_source = "spec";  // file name used in error messages
+};
+
+uint64_t EpisodeSeed(uint64_t spec_seed, int world_index, int episode);
+
+// Returns the first error that prevents the run (bad spec, unreadable map,
+// planner config rejected by its factory). Failures inside an episode are
+// recorded in its row (outcome "error"), and the run goes on.
+absl::Status RunExperiment(const proto::ExperimentSpec& spec,
+                           const RunOptions& options);
+
+}  // namespace aio

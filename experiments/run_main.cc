@@ -1,0 +1,88 @@
+// bazel run //experiments:run -- --spec=FILE --out=DIR [--threads=N]
+//     [--episodes=N] [--resume] [--shard=I/N]
+// Runs the episodes a spec names and writes DIR/{spec.textproto,
+// revision.txt, episodes.csv, summary.csv}. See README.md.
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
+#include "core/file_io.h"
+#include "experiments/experiment_runner.h"
+#include "proto/experiment_spec.pb.h"
+#include "proto/text_spec.h"
+
+ABSL_FLAG(std::string, spec, "experiments/specs/default.textproto",
+          "experiment spec (protobuf text); relative to the workspace root");
+ABSL_FLAG(std::string, out, "", "results folder (default results/<spec name>)");
+ABSL_FLAG(int, threads, 0, "worker threads (0 = all cores)");
+ABSL_FLAG(int, episodes, 0, "episodes per planner and world (0 = spec's)");
+ABSL_FLAG(bool, resume, false,
+          "continue an interrupted run: skip episodes in OUT/episodes.partial.csv");
+ABSL_FLAG(std::string, shard, "0/1", "I/N: run only episodes with index % N == I");
+
+namespace {
+
+std::string GitRevision() {
+  const char* ws = std::getenv("BUILD_WORKSPACE_DIRECTORY");
+  const std::string cmd = std::string("git -C '") + (ws ? ws : ".") +
+                          "' rev-parse HEAD 2>/dev/null; git -C '" +
+                          (ws ? ws : ".") +
+                          "' status --porcelain 2>/dev/null | head -1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  if (!pipe) return "unknown";
+  std::string out;
+  char buf[256];
+  while (fgets(buf, sizeof(buf), pipe.get())) out += buf;
+  const size_t nl = out.find('\n');
+  if (nl == std::string::npos) return "unknown";
+  std::string rev = out.substr(0, nl);
+  if (out.size() > nl + 1) rev += " (with uncommitted changes)";
+  return rev;
+}
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "error: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage(
+      "Runs an experiment spec: every planner on every world, N episodes each.\n"
+      "  bazel run //experiments:run -- --spec=experiments/specs/arena_eval_dwa.textproto "
+      "--out=results/dwa");
+  absl::ParseCommandLine(argc, argv);
+
+  const std::string spec_path = aio::ResolveInputPath(absl::GetFlag(FLAGS_spec));
+  aio::proto::ExperimentSpec spec;
+  if (absl::Status s = aio::ReadTextSpecFile(spec_path, &spec); !s.ok()) {
+    return Fail(std::string(s.message()));
+  }
+  aio::RunOptions options;
+  options.spec_source = absl::GetFlag(FLAGS_spec);
+  options.threads = absl::GetFlag(FLAGS_threads);
+  options.episodes = absl::GetFlag(FLAGS_episodes);
+  options.resume = absl::GetFlag(FLAGS_resume);
+  const std::vector<std::string> shard =
+      absl::StrSplit(absl::GetFlag(FLAGS_shard), '/');
+  if (shard.size() != 2 || !absl::SimpleAtoi(shard[0], &options.shard_index) ||
+      !absl::SimpleAtoi(shard[1], &options.shard_count)) {
+    return Fail("--shard=" + absl::GetFlag(FLAGS_shard) + ": expected I/N, e.g. 0/4");
+  }
+  std::string out = absl::GetFlag(FLAGS_out);
+  if (out.empty()) out = "results/" + spec.name();
+  options.out_dir = aio::ResolveOutputPath(out);
+  options.revision = GitRevision();
+  if (absl::Status s = aio::RunExperiment(spec, options); !s.ok()) {
+    return Fail(std::string(s.message()));
+  }
+  return 0;
+}

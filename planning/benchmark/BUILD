@@ -1,0 +1,40 @@
+# planning/benchmark/: per-call timings of the navigation stack on the arena
+# eval map.   bazel run //planning:planner_benchmark
+package(default_visibility = ["//visibility:public"])
+
+# Benchmark-local map/scenario reader (libpng, yaml-cpp, nlohmann_json):
+# planning may not depend on sim/'s loader.
+cc_library(
+    name = "arena_map_reader",
+    srcs = ["arena_map_reader.cc"],
+    hdrs = ["arena_map_reader.h"],
+    visibility = ["//tests:__subpackages__"],
+    deps = [
+        "//core:file_io",
+        "//core:geometry",
+        "//core:occupancy_grid",
+        "//third_party:absl",
+        "//third_party:nlohmann_json",
+        "//third_party:png",
+        "//third_party:yaml_cpp",
+    ],
+)
+
+cc_binary(
+    name = "planner_benchmark",
+    srcs = ["planner_benchmark.cc"],
+    data = ["//data:arena_eval"],
+    deps = [
+        ":arena_map_reader",
+        "//core:file_io",
+        "//perception:costmap",
+        "//perception:dynamic_scan",
+        "//perception:static_scan_renderer",
+        "//planning/global:global_planner",
+        "//planning/global:grid_search_planner",
+        "//planning/global:subgoal_sampler",
+        "//planning/local:local_planner_registry",
+        "//planning/local/dwa:dwa_planner",
+        "//third_party:benchmark",
+    ],
+)

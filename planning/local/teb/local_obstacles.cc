@@ -1,0 +1,129 @@
+#include "planning/local/teb/local_obstacles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace aio {
+
+void LocalObstacleSet::Build(const LocalPlanInput& input,
+                             const Options& options) {
+  options_ = options;
+  raw_points_.clear();
+  raw_radii_.clear();
+  dynamic_.clear();
+  if (options.include_dynamic_obstacles) dynamic_ = *input.obstacles;
+  const Vec2 robot = input.pose.position();
+  const double r2 = options.search_radius_m * options.search_radius_m;
+  const double cell_radius = 0.5 * input.costmap->resolution_m();
+  for (const Vec2& p : input.costmap->boundary_points()) {
+    if ((p - robot).squaredNorm() <= r2) Add(p, cell_radius);
+  }
+  const Scan& scan = *input.scan;
+  for (int i = 0; i < scan.size(); ++i) {
+    const double range = scan.ranges[i];
+    if (!(range > 0.0) || range >= scan.range_max_m - 1e-3) continue;
+    const double a = input.pose.theta + scan.angle(i);
+    const Vec2 p = robot + range * Vec2(std::cos(a), std::sin(a));
+    bool dynamic = false;
+    if (options.dynamic_exclusion_margin_m >= 0.0) {
+      for (const DynamicObstacle& o : *input.obstacles) {
+        const double reach = o.radius + options.dynamic_exclusion_margin_m;
+        if ((p - o.position).squaredNorm() < reach * reach) {
+          dynamic = true;
+          break;
+        }
+      }
+    }
+    if (!dynamic) Add(p, 0.0);
+  }
+  origin_ = robot - Vec2::Constant(options.search_radius_m);
+  buckets_per_side_ = std::max(
+      1, static_cast<int>(
+             std::ceil(2.0 * options.search_radius_m / options.bucket_size_m)));
+  BuildIndex();
+}
+
+void LocalObstacleSet::Add(const Vec2& p, double r) {
+  raw_points_.push_back(p);
+  raw_radii_.push_back(r);
+}
+
+void LocalObstacleSet::BuildIndex() {
+  const int n = buckets_per_side_;
+  const double inv = 1.0 / options_.bucket_size_m;
+  bucket_start_.assign(static_cast<size_t>(n) * n + 1, 0);
+  raw_bucket_.resize(raw_points_.size());
+  max_radius_ = 0.0;
+  for (size_t i = 0; i < raw_points_.size(); ++i) {
+    const Vec2 g = (raw_points_[i] - origin_) * inv;
+    const int bx = std::clamp(static_cast<int>(g.x()), 0, n - 1);
+    const int by = std::clamp(static_cast<int>(g.y()), 0, n - 1);
+    raw_bucket_[i] = by * n + bx;
+    ++bucket_start_[raw_bucket_[i] + 1];
+    max_radius_ = std::max(max_radius_, raw_radii_[i]);
+  }
+  for (size_t b = 1; b < bucket_start_.size(); ++b) {
+    bucket_start_[b] += bucket_start_[b - 1];
+  }
+  points_.resize(raw_points_.size());
+  radii_.resize(raw_points_.size());
+  std::vector<int> fill(bucket_start_.begin(), bucket_start_.end() - 1);
+  for (size_t i = 0; i < raw_points_.size(); ++i) {
+    const int slot = fill[raw_bucket_[i]]++;
+    points_[slot] = raw_points_[i];
+    radii_[slot] = raw_radii_[i];
+  }
+}
+
+template <typename Visitor>
+void LocalObstacleSet::ForEachNear(const Vec2& q, double reach,
+                                   Visitor&& visit) const {
+  const int n = buckets_per_side_;
+  const double inv = 1.0 / options_.bucket_size_m;
+  const Vec2 lo = (q - origin_ - Vec2::Constant(reach)) * inv;
+  const Vec2 hi = (q - origin_ + Vec2::Constant(reach)) * inv;
+  const int x0 = std::max(0, static_cast<int>(std::floor(lo.x())));
+  const int y0 = std::max(0, static_cast<int>(std::floor(lo.y())));
+  const int x1 = std::min(n - 1, static_cast<int>(std::floor(hi.x())));
+  const int y1 = std::min(n - 1, static_cast<int>(std::floor(hi.y())));
+  for (int by = y0; by <= y1; ++by) {
+    const int row = by * n;
+    const int end = bucket_start_[row + x1 + 1];
+    for (int i = bucket_start_[row + x0]; i < end; ++i) visit(i);
+  }
+}
+
+int LocalObstacleSet::Nearest(const Vec2& q, double max_dist_m,
+                              double* surface_dist) const {
+  int best = -1;
+  double best_d = max_dist_m;
+  ForEachNear(q, max_dist_m + max_radius_, [&](int i) {
+    const double d = (points_[i] - q).norm() - radii_[i];
+    if (d < best_d) best_d = d, best = i;
+  });
+  if (surface_dist != nullptr) {
+    *surface_dist = best >= 0 ? best_d : std::numeric_limits<double>::infinity();
+  }
+  return best;
+}
+
+void LocalObstacleSet::NearestLeftRight(const Vec2& q, double heading,
+                                        double max_dist_m, int* left,
+                                        int* right) const {
+  const Vec2 dir(std::cos(heading), std::sin(heading));
+  double best_left = max_dist_m, best_right = max_dist_m;
+  *left = -1;
+  *right = -1;
+  ForEachNear(q, max_dist_m + max_radius_, [&](int i) {
+    const Vec2 rel = points_[i] - q;
+    const double d = rel.norm() - radii_[i];
+    if (dir.x() * rel.y() - dir.y() * rel.x() > 0.0) {
+      if (d < best_left) best_left = d, *left = i;
+    } else if (d < best_right) {
+      best_right = d, *right = i;
+    }
+  });
+}
+
+}  // namespace aio

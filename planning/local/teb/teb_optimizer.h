@@ -1,0 +1,50 @@
+#pragma once
+// Builds the Ceres problem of a timed elastic band and runs the original
+// TEB loop: per outer iteration, resize the band, associate obstacles with
+// poses, solve a few Levenberg-Marquardt iterations, raise the obstacle
+// weights. Pose 0 (the robot) is fixed; the last pose's position is fixed
+// (its heading too unless free_goal_heading).
+
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/robot_model.h"
+#include "planning/local/teb/local_obstacles.h"
+#include "planning/local/teb/teb_config.pb.h"
+#include "planning/local/teb/timed_elastic_band.h"
+
+namespace aio {
+
+struct TebProblem {
+  const LocalObstacleSet* obstacles = nullptr;  // required
+  std::vector<Vec2> via_points;
+  Twist start_velocity;
+  bool zero_goal_velocity = false;  // else the end velocity is free
+};
+
+struct TebSolveStats {
+  int iterations = 0;       // LM iterations over all outer iterations
+  double final_cost = 0.0;  // Ceres cost after the last outer iteration
+  bool usable = true;       // false: the solver failed or produced NaNs
+  bool converged = false;   // the last solve met a Ceres tolerance
+};
+
+class TebOptimizer {
+ public:
+  TebOptimizer(const planning::TebConfig& config, const RobotModel& robot);
+
+  TebSolveStats Optimize(const TebProblem& problem,
+                         TimedElasticBand* band) const;
+
+  // The Ceres cost of `band` under the final outer iteration's weights
+  // (no optimisation), for comparing candidate bands.
+  double Cost(const TebProblem& problem, TimedElasticBand* band) const;
+
+ private:
+  class Builder;
+
+  planning::TebConfig config_;
+  RobotModel robot_;
+};
+
+}  // namespace aio

@@ -1,0 +1,349 @@
+#include "planning/local/teb/teb_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <cstdlib>
+
+#include "absl/strings/str_cat.h"
+#include "planning/local/local_planner_registry.h"
+
+namespace aio {
+namespace {
+
+using planning::TebConfig;
+
+// Band ends closer than this to the robot are treated as "already there".
+constexpr double kCoincidentM = 1e-4;
+
+absl::Status Check(bool ok, absl::string_view field, double value,
+                   absl::string_view rule) {
+  if (ok) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat("teb.", field, " = ", value, ": must be ", rule));
+}
+
+absl::Status ValidateWeights(const TebConfig& c) {
+  const std::pair<const char*, double> weights[] = {
+      {"weight_max_vel_x", c.weight_max_vel_x()},
+      {"weight_max_vel_theta", c.weight_max_vel_theta()},
+      {"weight_acc_lim_x", c.weight_acc_lim_x()},
+      {"weight_acc_lim_theta", c.weight_acc_lim_theta()},
+      {"weight_kinematics_nh", c.weight_kinematics_nh()},
+      {"weight_kinematics_forward_drive", c.weight_kinematics_forward_drive()},
+      {"weight_optimaltime", c.weight_optimaltime()},
+      {"weight_shortest_path", c.weight_shortest_path()},
+      {"weight_obstacle", c.weight_obstacle()},
+      {"weight_inflation", c.weight_inflation()},
+      {"weight_dynamic_obstacle", c.weight_dynamic_obstacle()},
+      {"weight_dynamic_obstacle_inflation",
+       c.weight_dynamic_obstacle_inflation()},
+      {"weight_viapoint", c.weight_viapoint()},
+      {"penalty_epsilon", c.penalty_epsilon()},
+      {"dt_hysteresis_s", c.dt_hysteresis_s()},
+  };
+  for (const auto& [field, value] : weights) {
+    if (!(value >= 0.0) || !std::isfinite(value)) {
+      return Check(false, field, value, ">= 0 and finite");
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status Validate(const TebConfig& c) {
+  if (absl::Status s = ValidateWeights(c); !s.ok()) return s;
+  const absl::Status checks[] = {
+      Check(c.inner_iterations() >= 1, "inner_iterations", c.inner_iterations(), ">= 1"),
+      Check(c.outer_iterations() >= 1, "outer_iterations", c.outer_iterations(), ">= 1"),
+      Check(c.initial_trust_region_radius() > 0.0, "initial_trust_region_radius", c.initial_trust_region_radius(), "> 0"),
+      Check(c.max_lm_trials_per_iteration() >= 1, "max_lm_trials_per_iteration", c.max_lm_trials_per_iteration(), ">= 1"),
+      Check(c.weight_adapt_factor() >= 1.0, "weight_adapt_factor", c.weight_adapt_factor(), ">= 1"),
+      Check(c.dt_ref_s() > 0.0, "dt_ref_s", c.dt_ref_s(), "> 0"),
+      Check(c.dt_hysteresis_s() < c.dt_ref_s(), "dt_hysteresis_s", c.dt_hysteresis_s(), "< dt_ref_s"),
+      Check(c.min_samples() >= 3, "min_samples", c.min_samples(), ">= 3"),
+      Check(c.max_samples() >= c.min_samples(), "max_samples", c.max_samples(), ">= min_samples"),
+      Check(c.dt_min_s() > 0.0 && 4.0 * c.dt_min_s() < c.dt_ref_s() - c.dt_hysteresis_s(), "dt_min_s", c.dt_min_s(), "in (0, (dt_ref_s - dt_hysteresis_s) / 4)"),
+      Check(c.max_lookahead_dist_m() > 0.0, "max_lookahead_dist_m", c.max_lookahead_dist_m(), "> 0"),
+      Check(c.force_reinit_new_goal_dist_m() >= 0.0, "force_reinit_new_goal_dist_m", c.force_reinit_new_goal_dist_m(), ">= 0"),
+      Check(c.force_reinit_new_goal_angular_rad() >= 0.0, "force_reinit_new_goal_angular_rad", c.force_reinit_new_goal_angular_rad(), ">= 0"),
+      Check(c.max_warm_start_deviation_m() >= 0.0, "max_warm_start_deviation_m", c.max_warm_start_deviation_m(), ">= 0"),
+      Check(c.max_band_radius_m() > c.max_lookahead_dist_m(), "max_band_radius_m", c.max_band_radius_m(), "> max_lookahead_dist_m"),
+      Check(c.final_goal_radius_m() >= 0.0, "final_goal_radius_m", c.final_goal_radius_m(), ">= 0"),
+      Check(c.min_obstacle_dist_m() >= 0.0, "min_obstacle_dist_m", c.min_obstacle_dist_m(), ">= 0"),
+      Check(c.inflation_dist_m() >= c.min_obstacle_dist_m(), "inflation_dist_m", c.inflation_dist_m(), ">= min_obstacle_dist_m"),
+      Check(c.dynamic_obstacle_inflation_dist_m() >= c.min_obstacle_dist_m(), "dynamic_obstacle_inflation_dist_m", c.dynamic_obstacle_inflation_dist_m(), ">= min_obstacle_dist_m"),
+      Check(c.obstacle_association_cutoff_factor() >= 1.0, "obstacle_association_cutoff_factor", c.obstacle_association_cutoff_factor(), ">= 1"),
+      Check(c.dynamic_obstacle_association_dist_m() >= 0.0, "dynamic_obstacle_association_dist_m", c.dynamic_obstacle_association_dist_m(), ">= 0"),
+      Check(c.obstacle_bucket_size_m() > 0.0, "obstacle_bucket_size_m", c.obstacle_bucket_size_m(), "> 0"),
+      Check(c.feasibility_check_no_poses() >= 0, "feasibility_check_no_poses", c.feasibility_check_no_poses(), ">= 0"),
+      Check(c.control_period_s() > 0.0, "control_period_s", c.control_period_s(), "> 0"),
+      Check(c.max_number_classes() >= 1, "max_number_classes", c.max_number_classes(), ">= 1"),
+      Check(c.homotopy_obstacle_search_dist_m() >= 0.0, "homotopy_obstacle_search_dist_m", c.homotopy_obstacle_search_dist_m(), ">= 0"),
+      Check(c.selection_cost_hysteresis() > 0.0, "selection_cost_hysteresis", c.selection_cost_hysteresis(), "> 0"),
+  };
+  for (const absl::Status& s : checks) {
+    if (!s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
+// Nearest point of segment [a, b] to p and its parameter in [0, 1].
+Vec2 ProjectOnSegment(const Vec2& p, const Vec2& a, const Vec2& b, double* t) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  *t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return a + *t * ab;
+}
+
+// Index of the segment of `path` nearest to p, searching from `first`.
+int NearestSegment(const Path2& path, const Vec2& p, int first, Vec2* proj) {
+  int best = first;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int i = first; i + 1 < static_cast<int>(path.size()); ++i) {
+    double t;
+    const Vec2 q = ProjectOnSegment(p, path[i].position(),
+                                    path[i + 1].position(), &t);
+    const double d = (q - p).squaredNorm();
+    if (d < best_d) best_d = d, best = i, *proj = q;
+  }
+  return best;
+}
+
+// Cuts `polyline` (starting at `start`) at arc length `max_len`.
+void TruncatePolyline(const Vec2& start, double max_len,
+                      std::vector<Vec2>* polyline) {
+  Vec2 prev = start;
+  double s = 0.0;
+  for (size_t i = 0; i < polyline->size(); ++i) {
+    const double len = ((*polyline)[i] - prev).norm();
+    if (s + len > max_len) {
+      (*polyline)[i] = prev + (max_len - s) / len * ((*polyline)[i] - prev);
+      polyline->resize(i + 1);
+      return;
+    }
+    s += len;
+    prev = (*polyline)[i];
+  }
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<LocalPlanner>> TebPlanner::Create(
+    const proto::LocalPlannerConfig& config, const RobotModel& robot) {
+  if (absl::Status s = Validate(config.teb()); !s.ok()) return s;
+  if (!(robot.v_max_mps > 0.0) || !(robot.w_max_radps > 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "teb: robot v_max_mps = ", robot.v_max_mps, ", w_max_radps = ",
+        robot.w_max_radps, ": must be > 0"));
+  }
+  return std::unique_ptr<LocalPlanner>(
+      new TebPlanner(LocalPlannerLabel(config), robot, config.teb()));
+}
+
+TebPlanner::TebPlanner(std::string name, const RobotModel& robot,
+                       const planning::TebConfig& config)
+    : LocalPlanner(std::move(name), robot),
+      config_(config),
+      optimizer_(config, robot) {
+  obstacle_options_.search_radius_m =
+      config.max_lookahead_dist_m() + robot.radius_m +
+      config.min_obstacle_dist_m() * config.obstacle_association_cutoff_factor();
+  obstacle_options_.bucket_size_m = config.obstacle_bucket_size_m();
+  obstacle_options_.dynamic_exclusion_margin_m =
+      config.include_dynamic_obstacles()
+          ? config.dynamic_obstacle_scan_exclusion_margin_m()
+          : -1.0;
+  obstacle_options_.include_dynamic_obstacles =
+      config.include_dynamic_obstacles();
+}
+
+void TebPlanner::Reset() { band_.Clear(); }
+
+TebPlanner::BandGoal TebPlanner::ComputeBandGoal(
+    const LocalPlanInput& input) const {
+  BandGoal goal;
+  const Vec2 robot = input.pose.position();
+  const Path2& path = *input.global_path;
+  if (path.size() >= 2) {
+    Vec2 proj;
+    const int seg = NearestSegment(path, robot, 0, &proj);
+    Vec2 sub_proj;
+    const int sub_seg =
+        NearestSegment(path, input.subgoal.position(), seg, &sub_proj);
+    for (int i = seg + 1; i <= sub_seg; ++i) {
+      goal.polyline.push_back(path[i].position());
+    }
+  }
+  goal.polyline.push_back(input.subgoal.position());
+  TruncatePolyline(robot, config_.max_lookahead_dist_m(), &goal.polyline);
+  const Vec2 end = goal.polyline.back();
+  // End heading: the direction the path arrives with.
+  Vec2 prev = robot;
+  for (int i = static_cast<int>(goal.polyline.size()) - 2; i >= 0; --i) {
+    if ((goal.polyline[i] - end).norm() > 1e-3) {
+      prev = goal.polyline[i];
+      break;
+    }
+  }
+  const Vec2 dir = end - prev;
+  goal.pose = {end.x(), end.y(),
+               dir.norm() > 1e-6 ? std::atan2(dir.y(), dir.x())
+                                 : input.subgoal.theta};
+  goal.zero_velocity =
+      (end - input.goal.position()).norm() <= config_.final_goal_radius_m();
+  if (goal.zero_velocity && !config_.free_goal_heading()) {
+    goal.pose.theta = input.goal.theta;
+  }
+  const double sep = config_.global_plan_viapoint_sep_m();
+  if (sep > 0.0) {
+    double s = 0.0, next = sep;
+    Vec2 a = robot;
+    for (const Vec2& b : goal.polyline) {
+      const double len = (b - a).norm();
+      while (next < s + len) {
+        goal.via_points.push_back(a + (next - s) / len * (b - a));
+        next += sep;
+      }
+      s += len;
+      a = b;
+    }
+    // The band's end is fixed: a via-point right before it adds nothing.
+    while (!goal.via_points.empty() &&
+           (goal.via_points.back() - end).norm() < 0.5 * sep) {
+      goal.via_points.pop_back();
+    }
+  }
+  return goal;
+}
+
+void TebPlanner::InitBand(const Pose2& start, const std::vector<Vec2>& polyline,
+                          double goal_theta, TimedElasticBand* band) const {
+  band->InitAlongPolyline(start, polyline, goal_theta,
+                          robot().v_max_mps * config_.dt_ref_s(),
+                          robot().v_max_mps, robot().w_max_radps,
+                          config_.dt_min_s(), config_.min_samples());
+}
+
+void TebPlanner::PrepareBand(const LocalPlanInput& input,
+                             const BandGoal& goal) {
+  if (!band_.empty()) {
+    const Pose2 back = band_.Back();
+    bool reinit = Distance(back, goal.pose) > config_.force_reinit_new_goal_dist_m();
+    if (!config_.free_goal_heading() &&
+        std::abs(WrapAngle(back.theta - goal.pose.theta)) >
+            config_.force_reinit_new_goal_angular_rad()) {
+      reinit = true;
+    }
+    for (int i = 0; i < band_.size() && !reinit; ++i) {
+      reinit = Distance(band_.Pose(i), input.pose) > config_.max_band_radius_m();
+    }
+    if (!reinit && band_.PruneToStart(input.pose, config_.min_samples(),
+                                      config_.max_warm_start_deviation_m())) {
+      Pose2 end = goal.pose;
+      if (config_.free_goal_heading()) end.theta = back.theta;
+      band_.SetGoal(end);
+      return;
+    }
+  }
+  InitBand(input.pose, goal.polyline, goal.pose.theta, &band_);
+}
+
+bool TebPlanner::Feasible(const TimedElasticBand& band,
+                          const Costmap& costmap) const {
+  const int n = std::min(band.size(), config_.feasibility_check_no_poses());
+  const double r = robot().radius_m;
+  // Clearance of the footprint at p (negative: overlap) at time t.
+  const OccupancyGrid& grid = costmap.grid();
+  auto clearance = [&](const Vec2& p, double t) {
+    // Inside a wall or off the map: a collision however far the outline.
+    if (grid.OccupiedAt(p.x(), p.y())) return -r - 1.0;
+    double d;
+    obstacles_.Nearest(p, r + 1.0, &d);
+    for (const DynamicObstacle& o : obstacles_.dynamic()) {
+      d = std::min(d, (o.position + t * o.velocity - p).norm() - o.radius);
+    }
+    return d - r;
+  };
+  auto position = [&](int i) { return Vec2(band.pose(i)[0], band.pose(i)[1]); };
+  const double c0 = clearance(position(0), 0.0);
+  double t = 0.0;
+  for (int i = 1; i < n; ++i) {
+    // Sample the segment too, so that a long jump cannot skip a wall.
+    const Vec2 a = position(i - 1), b = position(i);
+    const int samples = 1 + static_cast<int>((b - a).norm() / (0.5 * r));
+    for (int k = 1; k <= samples; ++k) {
+      const double s = static_cast<double>(k) / samples;
+      const double c = clearance(a + s * (b - a), t + s * band.dt(i - 1));
+      // Overlap is allowed only while it shrinks (leaving a collision).
+      if (c < 0.0 && c < c0 - 1e-3) return false;
+    }
+    t += band.dt(i - 1);
+  }
+  return true;
+}
+
+Twist TebPlanner::BandCommand(const TimedElasticBand& band) const {
+  const auto& a = band.pose(0);
+  const auto& b = band.pose(1);
+  const double dt = band.dt(0);
+  const Vec2 delta(b[0] - a[0], b[1] - a[1]);
+  const double dir = delta.x() * std::cos(a[2]) + delta.y() * std::sin(a[2]);
+  Twist cmd;
+  cmd.v = (dir >= 0.0 ? 1.0 : -1.0) * delta.norm() / dt;
+  cmd.w = WrapAngle(b[2] - a[2]) / dt;
+  return cmd;
+}
+
+LocalPlanResult TebPlanner::Stop(const LocalPlanInput& input) const {
+  LocalPlanResult result;
+  result.command = ClampToLimits(Twist{}, input.velocity, robot(),
+                                 config_.control_period_s());
+  result.trajectory = {input.pose};
+  result.termination = PlanTermination::kInfeasible;
+  return result;
+}
+
+LocalPlanResult TebPlanner::DoPlan(const LocalPlanInput& input) {
+  obstacles_.Build(input, obstacle_options_);
+  const BandGoal goal = ComputeBandGoal(input);
+  if (Distance(input.pose, goal.pose) < kCoincidentM) {
+    LocalPlanResult result = Stop(input);
+    result.termination = PlanTermination::kOk;
+    return result;
+  }
+  PrepareBand(input, goal);
+  TebProblem problem;
+  problem.obstacles = &obstacles_;
+  problem.via_points = goal.via_points;
+  problem.start_velocity = input.velocity;
+  problem.zero_goal_velocity = goal.zero_velocity;
+  int iterations = 0;
+  const TebSolveStats stats =
+      OptimizeCandidates(input, goal, problem, &iterations);
+  if (getenv("TEB_DEBUG2")) {
+    double ds; obstacles_.Nearest(input.pose.position(), 5, &ds);
+    double dd = 1e9; for (auto& o : obstacles_.dynamic()) dd = std::min(dd, (o.position - input.pose.position()).norm() - o.radius);
+    fprintf(stderr, "usable %d size %d feasible %d t=%g pose %g %g %g static %g dyn %g\n", stats.usable, band_.size(), band_.size() >= 2 && Feasible(band_, *input.costmap), input.time_s, input.pose.x, input.pose.y, input.pose.theta, ds, dd);
+    if (band_.size() >= 2 && !Feasible(band_, *input.costmap)) { for (int i = 0; i < 6; ++i) fprintf(stderr, "  %g %g %g dt %g\n", band_.pose(i)[0], band_.pose(i)[1], band_.pose(i)[2], band_.dt(i)); }
+  }
+  if (!stats.usable || band_.size() < 2 || !Feasible(band_, *input.costmap)) {
+    band_.Clear();
+    LocalPlanResult result = Stop(input);
+    result.iterations = iterations;
+    return result;
+  }
+  LocalPlanResult result;
+  result.command = ClampToLimits(BandCommand(band_), input.velocity, robot(),
+                                 config_.control_period_s());
+  result.trajectory.reserve(band_.size());
+  for (int i = 0; i < band_.size(); ++i) result.trajectory.push_back(band_.Pose(i));
+  result.termination =
+      stats.converged ? PlanTermination::kOk : PlanTermination::kApproximate;
+  result.iterations = iterations;
+  return result;
+}
+
+AIO_REGISTER_LOCAL_PLANNER(kTeb, "teb", &TebPlanner::Create);
+
+}  // namespace aio

@@ -1,0 +1,82 @@
+#pragma once
+// TEB: the timed elastic band local planner (Roesmann et al. 2012/2017) on
+// Ceres. Each call: gather obstacles (costmap outline + scan endpoints near
+// the robot, dynamic obstacles with constant-velocity prediction), choose
+// the band's end (the subgoal, or the point max_lookahead_dist_m along the
+// global path), warm start from the previous band (prune the passed poses)
+// or initialise along the global path, optimise (TebOptimizer), check the
+// first poses for collisions and command the velocity implied by the first
+// two poses, clamped to the robot's limits.
+//
+// Infeasible (solver failure, NaNs, or a collision among the first
+// feasibility_check_no_poses poses): a decelerating stop command with
+// termination kInfeasible, and the band is dropped.
+//
+// With enable_homotopy_class_planning, candidate bands are also initialised
+// around the nearest obstacles on either side and the cheapest wins.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "planning/local/local_planner.h"
+#include "planning/local/teb/local_obstacles.h"
+#include "planning/local/teb/teb_config.pb.h"
+#include "planning/local/teb/teb_optimizer.h"
+#include "planning/local/teb/timed_elastic_band.h"
+#include "proto/local_planner_config.pb.h"
+
+namespace aio {
+
+class TebPlanner : public LocalPlanner {
+ public:
+  // InvalidArgument naming the field when config.teb() is out of range.
+  static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
+      const proto::LocalPlannerConfig& config, const RobotModel& robot);
+
+  void Reset() override;
+
+ private:
+  // Where the band ends and what pulls it along the global path.
+  struct BandGoal {
+    Pose2 pose;
+    std::vector<Vec2> polyline;  // robot -> end along the path (end last)
+    std::vector<Vec2> via_points;
+    bool zero_velocity = false;
+  };
+  struct Candidate {
+    TimedElasticBand band;
+    TebSolveStats stats;
+    double cost = 0.0;
+  };
+
+  TebPlanner(std::string name, const RobotModel& robot,
+             const planning::TebConfig& config);
+
+  LocalPlanResult DoPlan(const LocalPlanInput& input) override;
+
+  BandGoal ComputeBandGoal(const LocalPlanInput& input) const;
+  void InitBand(const Pose2& start, const std::vector<Vec2>& polyline,
+                double goal_theta, TimedElasticBand* band) const;
+  // Warm start from band_ when it still fits, else a fresh band.
+  void PrepareBand(const LocalPlanInput& input, const BandGoal& goal);
+  // Homotopy exploration: optimises band_ and the alternatives, keeps the
+  // cheapest in band_. Returns the stats of the kept band.
+  TebSolveStats OptimizeCandidates(const LocalPlanInput& input,
+                                   const BandGoal& goal,
+                                   const TebProblem& problem, int* iterations);
+  std::vector<std::vector<Vec2>> AlternativePolylines(
+      const LocalPlanInput& input, const BandGoal& goal) const;
+  bool Feasible(const TimedElasticBand& band, const Costmap& costmap) const;
+  Twist BandCommand(const TimedElasticBand& band) const;
+  LocalPlanResult Stop(const LocalPlanInput& input) const;
+
+  planning::TebConfig config_;
+  TebOptimizer optimizer_;
+  LocalObstacleSet obstacles_;
+  LocalObstacleSet::Options obstacle_options_;
+  TimedElasticBand band_;
+};
+
+}  // namespace aio

@@ -1,0 +1,88 @@
+#include "planning/local/teb/local_obstacles.h"
+
+#include <cmath>
+
+#include "gtest/gtest.h"
+#include "planning/local/test_support/planner_scene.h"
+
+namespace aio {
+namespace {
+
+using test_support::AddBox;
+using test_support::MakeEmptyGrid;
+using test_support::MakeScene;
+
+TEST(LocalObstacleSetTest, NearestMatchesBruteForce) {
+  OccupancyGrid grid = MakeEmptyGrid(80, 80, 0.1, true);
+  AddBox(3.0, 3.0, 3.5, 5.0, &grid);
+  AddBox(5.0, 1.0, 6.0, 1.5, &grid);
+  auto scene = MakeScene(grid, {4.0, 2.5, 0.3}, {6.0, 6.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  LocalObstacleSet set;
+  LocalObstacleSet::Options options;
+  options.search_radius_m = 4.0;
+  options.bucket_size_m = 0.3;
+  set.Build(scene->Input(), options);
+  ASSERT_GT(set.size(), 50);
+  for (double x = 2.5; x < 6.0; x += 0.37) {
+    for (double y = 1.0; y < 5.0; y += 0.41) {
+      const Vec2 q(x, y);
+      double brute = 1e9;
+      for (int i = 0; i < set.size(); ++i) {
+        brute = std::min(brute, (set.point(i) - q).norm() - set.radius(i));
+      }
+      double d;
+      const int k = set.Nearest(q, 1.5, &d);
+      if (brute < 1.5) {
+        ASSERT_GE(k, 0);
+        EXPECT_NEAR(d, brute, 1e-12);
+      } else {
+        EXPECT_EQ(k, -1);
+      }
+    }
+  }
+}
+
+TEST(LocalObstacleSetTest, LeftRightSplitsByHeading) {
+  OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, false);
+  AddBox(2.0, 3.5, 2.1, 3.6, &grid);  // above the robot's line
+  AddBox(2.0, 2.4, 2.1, 2.5, &grid);  // below
+  auto scene = MakeScene(grid, {1.0, 3.0, 0.0}, {4.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  LocalObstacleSet set;
+  set.Build(scene->Input(), LocalObstacleSet::Options());
+  int left, right;
+  set.NearestLeftRight(Vec2(2.0, 3.0), 0.0, 1.0, &left, &right);
+  ASSERT_GE(left, 0);
+  ASSERT_GE(right, 0);
+  EXPECT_GT(set.point(left).y(), 3.0);
+  EXPECT_LT(set.point(right).y(), 3.0);
+  // Facing the other way swaps the sides.
+  int left2, right2;
+  set.NearestLeftRight(Vec2(2.0, 3.0), M_PI, 1.0, &left2, &right2);
+  EXPECT_LT(set.point(left2).y(), 3.0);
+}
+
+TEST(LocalObstacleSetTest, ScanPointsOfTrackedObstaclesAreDropped) {
+  auto scene = MakeScene(MakeEmptyGrid(60, 60, 0.1, false), {1.0, 3.0, 0.0},
+                         {4.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  DynamicObstacle disc;
+  disc.position = Vec2(2.0, 3.0);
+  disc.radius = 0.3;
+  scene->obstacles = {disc};
+  scene->Rescan();
+  LocalObstacleSet set;
+  LocalObstacleSet::Options options;
+  set.Build(scene->Input(), options);
+  double d;
+  EXPECT_EQ(set.Nearest(Vec2(1.6, 3.0), 0.5, &d), -1);  // only the disc there
+  EXPECT_EQ(set.dynamic().size(), 1u);
+  options.dynamic_exclusion_margin_m = -1.0;  // keep all scan points
+  set.Build(scene->Input(), options);
+  EXPECT_GE(set.Nearest(Vec2(1.6, 3.0), 0.5, &d), 0);
+  EXPECT_NEAR(d, 0.1, 0.01);
+}
+
+}  // namespace
+}  // namespace aio

@@ -1,0 +1,95 @@
+#include "planning/local/teb/teb_optimizer.h"
+
+#include <cmath>
+
+#include "gtest/gtest.h"
+#include "planning/local/test_support/planner_scene.h"
+
+namespace aio {
+namespace {
+
+using test_support::MakeEmptyGrid;
+using test_support::MakeScene;
+using test_support::PlannerScene;
+
+// Smallest distance between the band's poses and a disc's predicted
+// position at each pose's time, minus radii (footprint 0.3).
+double MinPredictedClearance(const TimedElasticBand& band,
+                             const DynamicObstacle& o) {
+  double best = 1e9;
+  for (int i = 0; i < band.size(); ++i) {
+    const Vec2 p(band.pose(i)[0], band.pose(i)[1]);
+    const Vec2 q = o.position + band.TimeAt(i) * o.velocity;
+    best = std::min(best, (p - q).norm() - o.radius - 0.3);
+  }
+  return best;
+}
+
+TimedElasticBand OptimizeWith(const planning::TebConfig& config,
+                              const PlannerScene& scene) {
+  LocalObstacleSet obstacles;
+  LocalObstacleSet::Options options;
+  options.include_dynamic_obstacles = config.include_dynamic_obstacles();
+  obstacles.Build(scene.Input(), options);
+  TimedElasticBand band;
+  band.InitAlongPolyline(scene.pose, {scene.goal.position()}, 0.0, 0.09, 0.3,
+                         2.7, 0.01, 3);
+  TebProblem problem;
+  problem.obstacles = &obstacles;
+  problem.zero_goal_velocity = true;
+  TebOptimizer optimizer(config, RobotModel());
+  for (int call = 0; call < 3; ++call) {
+    const TebSolveStats stats = optimizer.Optimize(problem, &band);
+    EXPECT_TRUE(stats.usable);
+  }
+  return band;
+}
+
+TEST(TebOptimizerTest, AvoidsPredictedPositionsOfCrossingDisc) {
+  // The disc crosses the straight line exactly when the robot would be
+  // there (both reach (2.5, 4) after ~5 s).
+  auto scene = MakeScene(MakeEmptyGrid(80, 80, 0.1, true), {1.0, 4.0, 0.0},
+                         {4.0, 4.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  DynamicObstacle disc;
+  disc.position = Vec2(2.5, 2.5);
+  disc.velocity = Vec2(0.0, 0.3);
+  disc.radius = 0.3;
+  scene->obstacles = {disc};
+  scene->Rescan();
+  planning::TebConfig config;
+  const TimedElasticBand aware = OptimizeWith(config, *scene);
+  config.set_include_dynamic_obstacles(false);
+  const TimedElasticBand blind = OptimizeWith(config, *scene);
+  EXPECT_LT(MinPredictedClearance(blind, disc), 0.0);
+  EXPECT_GT(MinPredictedClearance(aware, disc), 0.2);
+}
+
+TEST(TebOptimizerTest, RespectsVelocityLimitsAndKinematicsInOpenSpace) {
+  auto scene = MakeScene(MakeEmptyGrid(80, 80, 0.1, true), {1.0, 1.0, 0.0},
+                         {3.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  planning::TebConfig config;
+  const TimedElasticBand band = OptimizeWith(config, *scene);
+  ASSERT_GE(band.size(), 10);
+  for (int i = 0; i + 1 < band.size(); ++i) {
+    const auto& a = band.pose(i);
+    const auto& b = band.pose(i + 1);
+    const double dist = std::hypot(b[0] - a[0], b[1] - a[1]);
+    // Soft limits with weights 2 and 1: allow a small overshoot.
+    EXPECT_LT(dist / band.dt(i), 0.3 + 0.05) << i;
+    EXPECT_LT(std::abs(WrapAngle(b[2] - a[2])) / band.dt(i), 2.7 + 0.1) << i;
+    // Non-holonomic: the chord's direction is the mean heading.
+    const double chord = std::atan2(b[1] - a[1], b[0] - a[0]);
+    if (dist > 0.02) {
+      EXPECT_NEAR(WrapAngle(chord - AverageAngle(a[2], b[2])), 0.0, 0.05) << i;
+    }
+    EXPECT_GT(band.dt(i), 0.0);
+  }
+  // Time-optimal: the band is not slower than ~1.5x the straight line at
+  // full speed (it has to turn first).
+  EXPECT_LT(band.TotalTime(), 1.5 * std::hypot(2.0, 2.0) / 0.3 + 1.0);
+}
+
+}  // namespace
+}  // namespace aio

@@ -1,0 +1,223 @@
+#include "planning/local/teb/teb_planner.h"
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "gtest/gtest.h"
+#include "planning/local/local_planner_registry.h"
+#include "planning/local/test_support/planner_scene.h"
+
+namespace aio {
+namespace {
+
+using test_support::AddBox;
+using test_support::MakeEmptyGrid;
+using test_support::MakeScene;
+using test_support::PlannerScene;
+
+proto::LocalPlannerConfig TebConfig() {
+  proto::LocalPlannerConfig config;
+  config.mutable_teb();
+  return config;
+}
+
+std::unique_ptr<LocalPlanner> MakeTeb(
+    const proto::LocalPlannerConfig& config = TebConfig()) {
+  auto planner = CreateLocalPlanner(config, RobotModel());
+  EXPECT_TRUE(planner.ok()) << planner.status();
+  return std::move(planner).value();
+}
+
+PlannerScene Scene(const OccupancyGrid& grid, const Pose2& pose,
+                   const Pose2& goal) {
+  auto scene = MakeScene(grid, pose, goal);
+  EXPECT_TRUE(scene.ok()) << scene.status();
+  return std::move(scene).value();
+}
+
+// Smallest clearance between the footprint at any trajectory pose and the
+// static map (costmap distance field, obstacle edges).
+double MinStaticClearance(const PlannerScene& scene,
+                          const std::vector<Pose2>& trajectory) {
+  double best = 1e9;
+  for (const Pose2& p : trajectory) {
+    best = std::min(best, scene.costmap->DistanceAt(p.x, p.y) - 0.3);
+  }
+  return best;
+}
+
+TEST(TebPlannerTest, RejectsBadConfigNamingTheField) {
+  proto::LocalPlannerConfig config = TebConfig();
+  config.mutable_teb()->set_dt_ref_s(-1.0);
+  auto planner = CreateLocalPlanner(config, RobotModel());
+  ASSERT_FALSE(planner.ok());
+  EXPECT_EQ(planner.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(planner.status().message().find("teb.dt_ref_s"), std::string::npos);
+  config = TebConfig();
+  config.mutable_teb()->set_weight_obstacle(-2.0);
+  EXPECT_FALSE(CreateLocalPlanner(config, RobotModel()).ok());
+}
+
+TEST(TebPlannerTest, RegisteredAsTeb) {
+  auto planner = MakeTeb();
+  EXPECT_EQ(planner->name(), "teb");
+}
+
+TEST(TebPlannerTest, OpenSpaceDrivesStraightToSubgoal) {
+  PlannerScene scene =
+      Scene(MakeEmptyGrid(60, 60, 0.1, true), {1.0, 3.0, 0.0}, {4.0, 3.0, 0.0});
+  auto planner = MakeTeb();
+  auto result = planner->Plan(scene.Input());
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_NE(result->termination, PlanTermination::kInfeasible);
+  EXPECT_GT(result->command.v, 0.0);
+  EXPECT_NEAR(result->command.w, 0.0, 0.05);
+  ASSERT_GE(result->trajectory.size(), 10u);
+  EXPECT_NEAR(result->trajectory.back().x, 4.0, 1e-9);
+  EXPECT_NEAR(result->trajectory.back().y, 3.0, 1e-9);
+  for (const Pose2& p : result->trajectory) EXPECT_NEAR(p.y, 3.0, 0.02);
+}
+
+TEST(TebPlannerTest, TurnsTowardsGoalBehind) {
+  PlannerScene scene =
+      Scene(MakeEmptyGrid(60, 60, 0.1, true), {3.0, 3.0, 0.0}, {1.0, 3.0, 0.0});
+  auto planner = MakeTeb();
+  auto result = planner->Plan(scene.Input());
+  ASSERT_TRUE(result.ok());
+  EXPECT_NE(result->termination, PlanTermination::kInfeasible);
+  EXPECT_GT(std::abs(result->command.w), 0.1);
+  // A heavy forward-drive weight forbids backing up towards the goal.
+  proto::LocalPlannerConfig config = TebConfig();
+  config.mutable_teb()->set_weight_kinematics_forward_drive(1000.0);
+  auto forward = MakeTeb(config)->Plan(scene.Input());
+  ASSERT_TRUE(forward.ok());
+  EXPECT_GT(forward->command.v, -0.02);
+  EXPECT_GT(std::abs(forward->command.w), 0.1);
+}
+
+TEST(TebPlannerTest, BandKeepsMinDistanceFromPointObstacle) {
+  OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, true);
+  AddBox(2.5, 3.0, 2.6, 3.1, &grid);  // one cell (2.55, 3.05), left of the line
+  PlannerScene scene = Scene(grid, {1.0, 2.98, 0.0}, {4.0, 2.98, 0.0});
+  scene.path.clear();  // no guidance: the obstacle alone shapes the band
+  auto planner = MakeTeb();
+  auto result = planner->Plan(scene.Input());
+  ASSERT_TRUE(result.ok());
+  ASSERT_NE(result->termination, PlanTermination::kInfeasible);
+  // Footprint radius 0.3 + min_obstacle_dist 0.3 from the cell (radius
+  // 0.05), soft: allow a few cm.
+  const Vec2 cell(2.55, 3.05);
+  double closest = 1e9;
+  for (const Pose2& p : result->trajectory) {
+    closest = std::min(closest, (p.position() - cell).norm() - 0.05);
+  }
+  EXPECT_GT(closest, 0.3 + 0.3 - 0.05);
+  // It passes below (the side away from the cell) and still reaches the end.
+  EXPECT_NEAR(result->trajectory.back().x, 4.0, 1e-9);
+}
+
+TEST(TebPlannerTest, BandThroughGapBetweenTwoObstacles) {
+  OccupancyGrid grid = MakeEmptyGrid(80, 80, 0.1, true);
+  AddBox(3.5, 0.0, 3.8, 3.0, &grid);  // lower block
+  AddBox(3.5, 4.6, 3.8, 8.0, &grid);  // upper block: gap y in (3.0, 4.6)
+  // Start and goal are off-centre; the straight line would graze the lower
+  // block, the band must pass through the middle of the gap.
+  PlannerScene scene = Scene(grid, {1.5, 2.6, 0.0}, {5.8, 2.6, 0.0});
+  scene.path = {{1.5, 2.6, 0}, {3.0, 3.8, 0}, {4.3, 3.8, 0}, {5.8, 2.6, 0}};
+  scene.subgoal = scene.goal;
+  proto::LocalPlannerConfig config = TebConfig();
+  config.mutable_teb()->set_max_lookahead_dist_m(6.0);
+  auto planner = MakeTeb(config);
+  LocalPlanResult result;
+  for (int i = 0; i < 3; ++i) {  // let warm starts settle the band
+    auto r = planner->Plan(scene.Input());
+    ASSERT_TRUE(r.ok());
+    result = *r;
+  }
+  ASSERT_NE(result.termination, PlanTermination::kInfeasible);
+  EXPECT_GT(MinStaticClearance(scene, result.trajectory), 0.15);
+  bool crossed = false;
+  for (size_t i = 0; i + 1 < result.trajectory.size(); ++i) {
+    const Pose2& a = result.trajectory[i];
+    const Pose2& b = result.trajectory[i + 1];
+    if (a.x < 3.65 && b.x >= 3.65) {
+      crossed = true;
+      EXPECT_GT(a.y, 3.3);
+      EXPECT_LT(a.y, 4.3);
+    }
+  }
+  EXPECT_TRUE(crossed);
+}
+
+TEST(TebPlannerTest, WarmStartReducesIterations) {
+  OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, true);
+  AddBox(2.4, 2.6, 2.7, 3.1, &grid);
+  PlannerScene scene = Scene(grid, {1.0, 3.0, 0.0}, {4.5, 3.0, 0.0});
+  proto::LocalPlannerConfig config = TebConfig();
+  config.mutable_teb()->set_inner_iterations(20);
+  auto planner = MakeTeb(config);
+  auto cold = planner->Plan(scene.Input());
+  ASSERT_TRUE(cold.ok());
+  auto warm = planner->Plan(scene.Input());
+  ASSERT_TRUE(warm.ok());
+  EXPECT_LT(warm->iterations, cold->iterations);
+  planner->Reset();
+  auto reset = planner->Plan(scene.Input());
+  ASSERT_TRUE(reset.ok());
+  EXPECT_EQ(reset->iterations, cold->iterations);
+}
+
+TEST(TebPlannerTest, ClosedLoopReachesGoalAroundBlock) {
+  OccupancyGrid grid = MakeEmptyGrid(80, 60, 0.1, true);
+  AddBox(3.5, 2.2, 4.0, 3.6, &grid);
+  PlannerScene scene = Scene(grid, {1.0, 3.0, 0.0}, {7.0, 3.0, 0.0});
+  // Global path around the block (as a costmap planner would give).
+  scene.path = {{1.0, 3.0, 0}, {3.0, 4.5, 0}, {4.5, 4.5, 0}, {7.0, 3.0, 0}};
+  scene.UpdateSubgoal();
+  auto planner = MakeTeb();
+  double min_clearance = 1e9;
+  int steps = 0;
+  for (; steps < 400 && Distance(scene.pose, scene.goal) > 0.15; ++steps) {
+    auto result = planner->Plan(scene.Input());
+    ASSERT_TRUE(result.ok());
+    EXPECT_LE(result->command.v, 0.3 + 1e-9);
+    EXPECT_GE(result->command.v, -0.15 - 1e-9);
+    EXPECT_LE(std::abs(result->command.w), 2.7 + 1e-9);
+    scene.Step(result->command, 0.1);
+    min_clearance = std::min(
+        min_clearance, scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
+  }
+  EXPECT_LE(Distance(scene.pose, scene.goal), 0.15) << "after " << steps;
+  EXPECT_GT(min_clearance, 0.05);
+}
+
+TEST(TebPlannerTest, StopsSafelyWhenGoalIsWalledOff) {
+  OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, true);
+  AddBox(2.6, 0.0, 2.9, 6.0, &grid);  // a wall across the whole map
+  PlannerScene scene = Scene(grid, {1.0, 3.0, 0.0}, {4.5, 3.0, 0.0});
+  auto planner = MakeTeb();
+  bool infeasible = false;
+  double min_clearance = 1e9;
+  for (int step = 0; step < 150; ++step) {
+    auto result = planner->Plan(scene.Input());
+    ASSERT_TRUE(result.ok());
+    std::cerr << result->solve_ms << "ms n=" << result->trajectory.size() << " it=" << result->iterations << " " << PlanTerminationName(result->termination) << "\n";
+    if (result->termination == PlanTermination::kInfeasible) {
+      infeasible = true;
+      EXPECT_LE(std::abs(result->command.v), std::abs(scene.velocity.v) + 1e-9);
+    }
+    scene.Step(result->command, 0.1);
+    min_clearance = std::min(
+        min_clearance, scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
+  }
+  std::cerr << "final " << scene.pose.x << " " << scene.pose.y << " " << scene.pose.theta << " v " << scene.velocity.v << "\n";
+  auto last = planner->Plan(scene.Input());
+  for (auto& p : last->trajectory) std::cerr << p.x << "," << p.y << " ";
+  EXPECT_TRUE(infeasible);
+  EXPECT_GT(min_clearance, 0.0);
+  EXPECT_LT(scene.pose.x, 2.6 - 0.3);
+}
+
+}  // namespace
+}  // namespace aio

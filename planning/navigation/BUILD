@@ -1,0 +1,21 @@
+package(default_visibility = ["//visibility:public"])
+
+cc_library(
+    name = "navigation_stack",
+    srcs = ["navigation_stack.cc"],
+    hdrs = ["navigation_stack.h"],
+    deps = [
+        "//core:geometry",
+        "//core:scan",
+        "//core:status_macros",
+        "//perception:costmap",
+        "//perception:dynamic_scan",
+        "//perception:localizer",
+        "//perception:perception_config_cc_proto",
+        "//perception:static_scan_renderer",
+        "//planning/global:global_plan_scheduler",
+        "//planning/global:global_planner_config_cc_proto",
+        "//planning/local:local_planner",
+        "//third_party:absl",
+    ],
+)

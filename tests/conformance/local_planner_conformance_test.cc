@@ -1,0 +1,18 @@
+// Runs the conformance suite for every local planner linked in (see
+// local_planner_conformance.h for how to add one).
+#include "tests/conformance/local_planner_conformance.h"
+
+namespace aio {
+namespace {
+
+AIO_LOCAL_PLANNER_CONFORMANCE(Dwa, MakeConformanceCase("dwa", "dwa {}"));
+
+// straight_line ignores obstacles and does not limit acceleration: only the
+// empty-room check applies to it.
+AIO_LOCAL_PLANNER_CONFORMANCE(
+    StraightLine, MakeConformanceCase("straight_line", "straight_line {}",
+                                      ConformanceChecks::Only(kReachGoal)));
+
+}  // namespace
+}  // namespace aio
+

@@ -1,0 +1,142 @@
+// End to end: spec -> world -> navigation stack -> local planner -> results
+// folder, through the same RunExperiment the `run` binary calls.
+
+#include <cstdlib>
+#include <string>
+
+#include "core/file_io.h"
+#include "experiments/experiment_runner.h"
+#include "experiments/results_table.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "proto/experiment_spec.pb.h"
+#include "proto/text_spec.h"
+
+namespace aio {
+namespace {
+
+proto::ExperimentSpec SmallSpec() {
+  proto::ExperimentSpec spec;
+  const absl::Status s = ParseTextSpec(R"pb(
+    name: "e2e"
+    seed: 5
+    episodes: 3
+    worlds {
+      arena_scenario {
+        json_path: "data/arena_eval/scenarios/eval_outdoor_obs05.json"
+      }
+    }
+    worlds {
+      outdoor {}
+      difficulty: 0.2
+    }
+    obstacles { count: 3 }
+    timing { episode_time_limit_s: 40 }
+    planners { straight_line {} }
+    planners {
+      name: "straight_fast_turn"
+      straight_line { heading_gain: 4.0 }
+    }
+  )pb", "e2e", &spec);
+  EXPECT_TRUE(s.ok()) << s;
+  return spec;
+}
+
+std::vector<EpisodeRow> ReadRows(const std::string& dir) {
+  auto text = ReadFileToString(JoinPath(dir, "episodes.csv"));
+  EXPECT_TRUE(text.ok()) << text.status();
+  auto rows = ParseEpisodesCsv(text.ok() ? *text : "", dir);
+  EXPECT_TRUE(rows.ok()) << rows.status();
+  return rows.ok() ? *rows : std::vector<EpisodeRow>{};
+}
+
+std::string OutDir(const std::string& name) {
+  return JoinPath(std::getenv("TEST_TMPDIR"), name);
+}
+
+TEST(ExperimentEndToEndTest, WritesResultsIndependentOfThreadCount) {
+  RunOptions one;
+  one.out_dir = OutDir("one");
+  one.threads = 1;
+  one.quiet = true;
+  RunOptions two = one;
+  two.out_dir = OutDir("two");
+  two.threads = 2;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), one).ok());
+  ASSERT_TRUE(RunExperiment(SmallSpec(), two).ok());
+  const auto a = ReadRows(one.out_dir), b = ReadRows(two.out_dir);
+  ASSERT_EQ(a.size(), 12u);  // 2 planners x 2 worlds x 3 episodes
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].planner, b[i].planner);
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_EQ(a[i].outcome, b[i].outcome) << i;
+    EXPECT_EQ(a[i].collisions, b[i].collisions) << i;
+    EXPECT_DOUBLE_EQ(a[i].path_length_m, b[i].path_length_m) << i;
+    EXPECT_NE(a[i].outcome, "error") << a[i].note;
+  }
+  // Episode k of a world has the same seed for every planner.
+  EXPECT_EQ(a[0].seed, a[6].seed);
+  EXPECT_NE(a[0].seed, a[1].seed);
+  EXPECT_EQ(a[0].agents, 5);
+  auto summary = ReadFileToString(JoinPath(one.out_dir, "summary.csv"));
+  ASSERT_TRUE(summary.ok());
+  EXPECT_THAT(*summary, ::testing::HasSubstr("straight_fast_turn,eval_outdoor,5,3,"));
+  proto::ExperimentSpec resolved;
+  ASSERT_TRUE(
+      ReadTextSpecFile(JoinPath(one.out_dir, "spec.textproto"), &resolved).ok());
+  EXPECT_TRUE(resolved.global_planner().has_astar());  // default made explicit
+}
+
+TEST(ExperimentEndToEndTest, ResumeSkipsFinishedEpisodes) {
+  RunOptions first;
+  first.out_dir = OutDir("resume");
+  first.threads = 2;
+  first.quiet = true;
+  first.episodes = 1;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), first).ok());
+  RunOptions rest = first;
+  rest.episodes = 3;
+  rest.resume = true;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), rest).ok());
+  const auto resumed = ReadRows(first.out_dir);
+  RunOptions full = first;
+  full.out_dir = OutDir("full");
+  full.episodes = 3;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), full).ok());
+  const auto fresh = ReadRows(full.out_dir);
+  ASSERT_EQ(resumed.size(), fresh.size());
+  for (size_t i = 0; i < fresh.size(); ++i) {
+    EXPECT_EQ(resumed[i].episode, fresh[i].episode);
+    EXPECT_EQ(resumed[i].outcome, fresh[i].outcome);
+    EXPECT_DOUBLE_EQ(resumed[i].path_length_m, fresh[i].path_length_m);
+  }
+}
+
+TEST(ExperimentEndToEndTest, ShardsPartitionTheEpisodes) {
+  std::vector<EpisodeRow> merged;
+  for (int shard = 0; shard < 2; ++shard) {
+    RunOptions o;
+    o.out_dir = OutDir("shard" + std::to_string(shard));
+    o.quiet = true;
+    o.shard_index = shard;
+    o.shard_count = 2;
+    ASSERT_TRUE(RunExperiment(SmallSpec(), o).ok());
+    for (auto& r : ReadRows(o.out_dir)) merged.push_back(r);
+  }
+  EXPECT_EQ(merged.size(), 12u);
+}
+
+TEST(ExperimentEndToEndTest, BadPlannerConfigIsAnErrorBeforeRunning) {
+  proto::ExperimentSpec spec = SmallSpec();
+  spec.mutable_planners(0)->mutable_straight_line()->set_heading_gain(-1);
+  RunOptions o;
+  o.out_dir = OutDir("bad");
+  o.quiet = true;
+  const absl::Status s = RunExperiment(spec, o);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(s.message()), ::testing::HasSubstr("heading_gain"));
+}
+
+}  // namespace
+}  // namespace aio
