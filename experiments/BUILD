@@ -59,7 +59,7 @@ cc_library(
 # Every local planner that experiments can name in a spec.
 PLANNERS = [
     "//planning/local/straight_line:straight_line_planner",
-    # "//planning/local/dwa:dwa_planner",
+    "//planning/local/dwa:dwa_planner",
 ]
 
 cc_binary(

@@ -89,7 +89,8 @@ absl::StatusOr<Costmap> Costmap::Create(
   }
   map.distance_m_.resize(sq.size());
   for (size_t i = 0; i < sq.size(); ++i) {
-    map.distance_m_[i] = static_cast<float>(std::sqrt(sq[i]) * grid.resolution_m);
+    map.distance_m_[i] =
+        static_cast<float>(std::sqrt(sq[i]) * grid.resolution_m);
   }
   map.inv_resolution_ = 1.0 / grid.resolution_m;
   map.padded_distance_m_.assign(static_cast<size_t>(w + 2) * (h + 2), 0.0f);
@@ -129,8 +130,8 @@ double Costmap::DistanceAt(double x, double y) const {
     d00 = CellDistance(x0, y0), d10 = CellDistance(x0 + 1, y0);
     d01 = CellDistance(x0, y0 + 1), d11 = CellDistance(x0 + 1, y0 + 1);
   }
-  const double d = (1 - fy) * ((1 - fx) * d00 + fx * d10) +
-                   fy * ((1 - fx) * d01 + fx * d11);
+  const double d =
+      (1 - fy) * ((1 - fx) * d00 + fx * d10) + fy * ((1 - fx) * d01 + fx * d11);
   return std::max(0.0, d - 0.5 * grid_.resolution_m);
 }
 

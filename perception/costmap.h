@@ -20,8 +20,8 @@ class Costmap {
  public:
   // InvalidArgument when the grid is empty or inconsistent, or the config
   // has negative distances.
-  static absl::StatusOr<Costmap> Create(const OccupancyGrid& grid,
-                                        const perception::PerceptionConfig& config);
+  static absl::StatusOr<Costmap> Create(
+      const OccupancyGrid& grid, const perception::PerceptionConfig& config);
 
   const OccupancyGrid& grid() const { return grid_; }
   int width() const { return grid_.width; }

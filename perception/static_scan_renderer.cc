@@ -105,17 +105,17 @@ absl::StatusOr<StaticScanRenderer> StaticScanRenderer::Create(
   if (grid.width <= 0 || grid.height <= 0 || !(grid.resolution_m > 0.0) ||
       grid.occupied.size() != static_cast<size_t>(grid.width) * grid.height) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "static scan: inconsistent grid ", grid.width, "x", grid.height,
-        " at ", grid.resolution_m, " m with ", grid.occupied.size(), " cells"));
+        "static scan: inconsistent grid ", grid.width, "x", grid.height, " at ",
+        grid.resolution_m, " m with ", grid.occupied.size(), " cells"));
   }
   if (layout.num_beams <= 0 || !std::isfinite(layout.angle_min_rad) ||
       !std::isfinite(layout.angle_increment_rad) ||
       !(layout.range_max_m > 0.0) || !std::isfinite(layout.range_max_m)) {
     return absl::InvalidArgumentError(absl::StrCat(
         "static scan: bad beam layout (num_beams = ", layout.num_beams,
-        ", angle_min_rad = ", layout.angle_min_rad, ", angle_increment_rad = ",
-        layout.angle_increment_rad, ", range_max_m = ", layout.range_max_m,
-        ")"));
+        ", angle_min_rad = ", layout.angle_min_rad,
+        ", angle_increment_rad = ", layout.angle_increment_rad,
+        ", range_max_m = ", layout.range_max_m, ")"));
   }
   StaticScanRenderer r;
   r.layout_ = layout;
@@ -173,10 +173,10 @@ double StaticScanRenderer::Cast(double gx, double gy, double dx,
     const int cx = std::clamp(static_cast<int>(px), 0, width_ - 1);
     const int cy = std::clamp(static_cast<int>(py), 0, height_ - 1);
     int idx = (cy + 1) * stride_ + cx + 1;
-    double t_max_x = dx == 0.0 ? kInf
+    double t_max_x = dx == 0.0  ? kInf
                      : dx > 0.0 ? t + (cx + 1 - px) * inv_x
                                 : t + (px - cx) * inv_x;
-    double t_max_y = dy == 0.0 ? kInf
+    double t_max_y = dy == 0.0  ? kInf
                      : dy > 0.0 ? t + (cy + 1 - py) * inv_y
                                 : t + (py - cy) * inv_y;
     while (true) {

@@ -138,11 +138,10 @@ TEST(CostmapTest, DistanceAtIsTheBilinearFieldEverywhere) {
     const int x0 = static_cast<int>(std::floor(gx));
     const int y0 = static_cast<int>(std::floor(gy));
     const double fx = gx - x0, fy = gy - y0;
-    const double d =
-        (1 - fy) * ((1 - fx) * map->CellDistance(x0, y0) +
-                    fx * map->CellDistance(x0 + 1, y0)) +
-        fy * ((1 - fx) * map->CellDistance(x0, y0 + 1) +
-              fx * map->CellDistance(x0 + 1, y0 + 1));
+    const double d = (1 - fy) * ((1 - fx) * map->CellDistance(x0, y0) +
+                                 fx * map->CellDistance(x0 + 1, y0)) +
+                     fy * ((1 - fx) * map->CellDistance(x0, y0 + 1) +
+                           fx * map->CellDistance(x0 + 1, y0 + 1));
     ASSERT_NEAR(map->DistanceAt(x, y),
                 std::max(0.0, d - 0.5 * grid.resolution_m), 1e-9)
         << x << "," << y;

@@ -34,8 +34,8 @@ OccupancyGrid Room(int w, int h, double res, double ox, double oy) {
 }
 
 // Exact ray / axis-aligned box intersection (slab test); kInf on a miss.
-double RayBox(double px, double py, double dx, double dy, double x0,
-              double y0, double x1, double y1) {
+double RayBox(double px, double py, double dx, double dy, double x0, double y0,
+              double x1, double y1) {
   double t0 = 0.0, t1 = kInf;
   const double o[2] = {px, py}, d[2] = {dx, dy};
   const double lo[2] = {x0, y0}, hi[2] = {x1, y1};
@@ -63,22 +63,22 @@ double BruteForceRange(const OccupancyGrid& g, const Vec2& p, double angle,
     for (int x = 0; x < g.width; ++x) {
       if (!g.occupied[g.Index(x, y)]) continue;
       const double bx = g.origin_x_m + x * r, by = g.origin_y_m + y * r;
-      best = std::min(best, RayBox(p.x(), p.y(), dx, dy, bx, by, bx + r,
-                                   by + r));
+      best =
+          std::min(best, RayBox(p.x(), p.y(), dx, dy, bx, by, bx + r, by + r));
     }
   }
   if (outside_occupied) {
     const double x0 = g.origin_x_m, y0 = g.origin_y_m;
     const double x1 = x0 + g.width_m(), y1 = y0 + g.height_m();
     const double big = 1e6;
-    best = std::min(best, RayBox(p.x(), p.y(), dx, dy, x0 - big, y0 - big,
-                                 x0, y1 + big));
-    best = std::min(best, RayBox(p.x(), p.y(), dx, dy, x1, y0 - big,
-                                 x1 + big, y1 + big));
-    best = std::min(best, RayBox(p.x(), p.y(), dx, dy, x0 - big, y0 - big,
-                                 x1 + big, y0));
-    best = std::min(best, RayBox(p.x(), p.y(), dx, dy, x0 - big, y1,
-                                 x1 + big, y1 + big));
+    best = std::min(
+        best, RayBox(p.x(), p.y(), dx, dy, x0 - big, y0 - big, x0, y1 + big));
+    best = std::min(
+        best, RayBox(p.x(), p.y(), dx, dy, x1, y0 - big, x1 + big, y1 + big));
+    best = std::min(
+        best, RayBox(p.x(), p.y(), dx, dy, x0 - big, y0 - big, x1 + big, y0));
+    best = std::min(
+        best, RayBox(p.x(), p.y(), dx, dy, x0 - big, y1, x1 + big, y1 + big));
   }
   return std::min(best, range_max);
 }
@@ -137,8 +137,8 @@ TEST(StaticScanRendererTest, RandomMapsMatchBruteForceRayBoxIntersection) {
       const Scan scan = renderer.Render(pose);
       for (int i = 0; i < scan.size(); ++i) {
         const double expected =
-            BruteForceRange(g, pose.position(), pose.theta + scan.angle(i),
-                            3.5, outside_occupied);
+            BruteForceRange(g, pose.position(), pose.theta + scan.angle(i), 3.5,
+                            outside_occupied);
         ASSERT_NEAR(scan.ranges[i], expected, 1e-5)
             << "beam " << i << " trial " << trial << " outside "
             << outside_occupied;
@@ -184,8 +184,7 @@ TEST(StaticScanRendererTest, OutsideTheMapFreeOrWall) {
   g2.occupied[g2.Index(2, 5)] = 1;  // box [1, 1.5] x [2.5, 3]
   const StaticScanRenderer r2 = MakeRenderer(g2, layout, false);
   EXPECT_NEAR(r2.CastRay(Vec2(-1.0, 2.75), 0.0), 2.0, 1e-9);
-  EXPECT_EQ(MakeRenderer(g2, layout, true).CastRay(Vec2(-1.0, 2.75), 0.0),
-            0.0);
+  EXPECT_EQ(MakeRenderer(g2, layout, true).CastRay(Vec2(-1.0, 2.75), 0.0), 0.0);
 }
 
 TEST(StaticScanRendererTest, LayoutHelpersAndValidation) {

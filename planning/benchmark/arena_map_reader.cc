@@ -60,8 +60,8 @@ absl::StatusOr<OccupancyGrid> ReadArenaMap(const std::string& yaml_path) {
   }
   if (!(resolution > 0.0) || origin.size() < 2 ||
       (origin.size() > 2 && origin[2] != 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        yaml_path, ": need resolution > 0 and origin [x, y, 0]"));
+    return absl::InvalidArgumentError(
+        absl::StrCat(yaml_path, ": need resolution > 0 and origin [x, y, 0]"));
   }
   (void)occupied_thresh;  // unknown counts as occupied: free_thresh decides
   int w = 0, h = 0;

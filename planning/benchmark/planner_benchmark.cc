@@ -65,7 +65,8 @@ void DrawDiscs(const Pose2& pose, const std::vector<Vec2>& centres,
 struct Arena {
   Arena() {
     grid = OrDie(ReadArenaMap(ResolveInputPath(kMapYaml)), kMapYaml);
-    scenario = OrDie(ReadArenaStartGoal(ResolveInputPath(kScenario)), kScenario);
+    scenario =
+        OrDie(ReadArenaStartGoal(ResolveInputPath(kScenario)), kScenario);
     costmap.emplace(OrDie(Costmap::Create(grid, perception), "costmap"));
     renderer.emplace(OrDie(
         StaticScanRenderer::Create(
@@ -79,7 +80,8 @@ struct Arena {
       std::fprintf(stderr, "no A* path on %s\n", kMapYaml);
       std::exit(1);
     }
-    const SubgoalSampler sampler = OrDie(SubgoalSampler::Create(astar), "sampler");
+    const SubgoalSampler sampler =
+        OrDie(SubgoalSampler::Create(astar), "sampler");
     for (size_t i = 0; i + 1 < path.size(); i += 2) {
       poses.push_back(path[i]);
       subgoals.push_back(sampler.Sample(path, path[i], scenario.goal));
@@ -169,7 +171,8 @@ void BM_DynamicScan(benchmark::State& state) {
   Scan out;
   size_t i = 0;
   for (auto _ : state) {
-    const absl::Status s = dyn.Compute(a.sensor_scans[i], a.static_scans[i], &out);
+    const absl::Status s =
+        dyn.Compute(a.sensor_scans[i], a.static_scans[i], &out);
     benchmark::DoNotOptimize(s.ok());
     if (++i == a.poses.size()) i = 0;
   }

@@ -17,9 +17,9 @@ absl::StatusOr<GlobalPlanScheduler> GlobalPlanScheduler::Create(
     const planning::GlobalPlannerConfig& config) {
   if (!(config.replan_period_s() >= 0.0) ||
       !std::isfinite(config.replan_period_s())) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("global_planner.replan_period_s = ",
-                     config.replan_period_s(), ": must be >= 0"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "global_planner.replan_period_s = ", config.replan_period_s(),
+        ": must be >= 0"));
   }
   if (!(config.no_path_retry_period_s() >= 0.0) ||
       !std::isfinite(config.no_path_retry_period_s())) {

@@ -83,7 +83,8 @@ void AssignPathHeadings(Path2* path) {
 
 double PathLength(const Path2& path) {
   double length = 0.0;
-  for (size_t i = 1; i < path.size(); ++i) length += Distance(path[i - 1], path[i]);
+  for (size_t i = 1; i < path.size(); ++i)
+    length += Distance(path[i - 1], path[i]);
   return length;
 }
 

@@ -34,13 +34,12 @@ double ChainCost(const Costmap& costmap, const std::vector<int>& chain,
 absl::StatusOr<std::unique_ptr<GlobalPlanner>> GridSearchPlanner::Create(
     const planning::GridSearchConfig& config, Heuristic heuristic) {
   if (!(config.cost_weight() >= 0.0) || !std::isfinite(config.cost_weight())) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("global_planner.", heuristic == Heuristic::kNone
-                                            ? "dijkstra"
-                                            : "astar",
-                     ".cost_weight = ", config.cost_weight(), ": must be >= 0"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "global_planner.", heuristic == Heuristic::kNone ? "dijkstra" : "astar",
+        ".cost_weight = ", config.cost_weight(), ": must be >= 0"));
   }
-  return std::unique_ptr<GlobalPlanner>(new GridSearchPlanner(config, heuristic));
+  return std::unique_ptr<GlobalPlanner>(
+      new GridSearchPlanner(config, heuristic));
 }
 
 GridSearchPlanner::GridSearchPlanner(const planning::GridSearchConfig& config,
@@ -51,7 +50,8 @@ GridSearchPlanner::GridSearchPlanner(const planning::GridSearchConfig& config,
       heuristic_(heuristic) {}
 
 GlobalPlanResult GridSearchPlanner::DoPlan(const Costmap& costmap,
-                                           const Vec2& start, const Vec2& goal) {
+                                           const Vec2& start,
+                                           const Vec2& goal) {
   const OccupancyGrid& g = costmap.grid();
   GlobalPlanResult result;
   int sx, sy, gx, gy;
@@ -143,7 +143,8 @@ bool GridSearchPlanner::Search(const Costmap& costmap, int from, int to,
     for (int i = 0; i < neighbours; ++i) {
       const int nx = cx + kDx[i], ny = cy + kDy[i];
       if (!g.InBounds(nx, ny) || costmap.LethalCell(nx, ny)) continue;
-      if (i >= 4 && (costmap.LethalCell(nx, cy) || costmap.LethalCell(cx, ny))) {
+      if (i >= 4 &&
+          (costmap.LethalCell(nx, cy) || costmap.LethalCell(cx, ny))) {
         continue;  // no corner cutting
       }
       const int nc = g.Index(nx, ny);

@@ -194,30 +194,59 @@ GlobalPlanResult OmplPlanner::DoPlan(const Costmap& costmap, const Vec2& start,
   return result;
 }
 
+namespace {
+
+// R^2 bounded by the map, valid where the costmap is not lethal; samplers
+// seeded from *next_seed (which must outlive the returned object's use).
+ob::SpaceInformationPtr MakeSpaceInformation(const Costmap& costmap,
+                                             double resolution_m,
+                                             std::uint_fast32_t* next_seed) {
+  const OccupancyGrid& g = costmap.grid();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, g.origin_x_m);
+  bounds.setHigh(0, g.origin_x_m + g.width_m());
+  bounds.setLow(1, g.origin_y_m);
+  bounds.setHigh(1, g.origin_y_m + g.height_m());
+  space->setBounds(bounds);
+  space->setStateSamplerAllocator([next_seed](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, (*next_seed)++);
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&costmap](const ob::State* state) {
+    const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    return !costmap.LethalAt(v[0], v[1]);
+  });
+  si->setStateValidityCheckingResolution(resolution_m /
+                                         space->getMaximumExtent());
+  si->setup();
+  return si;
+}
+
+Path2 ToPath(const og::PathGeometric& path, const Vec2& to) {
+  Path2 out;
+  for (size_t i = 0; i < path.getStateCount(); ++i) {
+    const ob::State* s = path.getState(i);
+    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    out.push_back(Pose2{v[0], v[1], 0.0});
+  }
+  if (out.empty() ||
+      std::hypot(out.back().x - to.x(), out.back().y - to.y()) > 1e-9) {
+    out.push_back(Pose2{to.x(), to.y(), 0.0});
+  }
+  return out;
+}
+
+}  // namespace
+
 void OmplPlanner::Solve(const Costmap& costmap, const Vec2& from,
                         const Vec2& to, GlobalPlanResult* result) {
-  const OccupancyGrid& g = costmap.grid();
   try {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(0, g.origin_x_m);
-    bounds.setHigh(0, g.origin_x_m + g.width_m());
-    bounds.setLow(1, g.origin_y_m);
-    bounds.setHigh(1, g.origin_y_m + g.height_m());
-    space->setBounds(bounds);
     std::uint_fast32_t next_seed = seed_;
-    space->setStateSamplerAllocator([&next_seed](const ob::StateSpace* s) {
-      return std::make_shared<SeededSampler>(s, next_seed++);
-    });
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([&costmap](const ob::State* state) {
-      const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-      return !costmap.LethalAt(v[0], v[1]);
-    });
-    si->setStateValidityCheckingResolution(config_.validity_resolution_m() /
-                                           space->getMaximumExtent());
-    si->setup();
-    ob::ScopedState<> start_state(space), goal_state(space);
+    const ob::SpaceInformationPtr si = MakeSpaceInformation(
+        costmap, config_.validity_resolution_m(), &next_seed);
+    ob::ScopedState<> start_state(si->getStateSpace());
+    ob::ScopedState<> goal_state(si->getStateSpace());
     start_state[0] = from.x();
     start_state[1] = from.y();
     goal_state[0] = to.x();
@@ -228,8 +257,8 @@ void OmplPlanner::Solve(const Costmap& costmap, const Vec2& from,
     ob::PlannerPtr planner = MakePlanner(config_, si, seed_ + 1000003u);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ob::PlannerStatus status =
-        planner->solve(ob::timedPlannerTerminationCondition(config_.time_limit_s()));
+    const ob::PlannerStatus status = planner->solve(
+        ob::timedPlannerTerminationCondition(config_.time_limit_s()));
     if (!pdef->hasExactSolution()) {
       const bool timeout = status == ob::PlannerStatus::TIMEOUT ||
                            status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
@@ -245,16 +274,7 @@ void OmplPlanner::Solve(const Costmap& costmap, const Vec2& from,
       simplifier.shortcutPath(*path);
       simplifier.reduceVertices(*path);
     }
-    result->path.clear();
-    for (const ob::State* s : path->getStates()) {
-      const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-      result->path.push_back(Pose2{v[0], v[1], 0.0});
-    }
-    if (result->path.empty() ||
-        std::hypot(result->path.back().x - to.x(),
-                   result->path.back().y - to.y()) > 1e-9) {
-      result->path.push_back(Pose2{to.x(), to.y(), 0.0});
-    }
+    result->path = ToPath(*path, to);
     result->status = GlobalPlanStatus::kOk;
   } catch (const ompl::Exception& e) {
     result->status = GlobalPlanStatus::kNoPath;

@@ -3,9 +3,11 @@
 //
 // State space: ompl::base::RealVectorStateSpace(2) bounded by the map; a
 // state is valid iff !Costmap::LethalAt(x, y); edges are checked every
-// validity_resolution_m. The found path is simplified (shortcuts, vertex
-// reduction) when `simplify` is set, then densified so that consecutive
-// poses are at most one costmap cell apart.
+// validity_resolution_m, so an edge may clip the corner of a lethal cell
+// by less than that (the lethal band already keeps min_distance_m from
+// obstacles). The found path is simplified (shortcuts, vertex reduction)
+// when `simplify` is set, then densified so that consecutive poses are at
+// most one costmap cell apart.
 //
 // Status mapping: exact solution -> kOk; no exact solution within
 // time_limit_s -> kTimeout; goal proven unreachable by the grid precheck

@@ -15,6 +15,7 @@ cc_library(
         "//core:geometry",
         "//core:occupancy_grid",
         "//core:robot_model",
+        "//core:status_macros",
         "//perception:costmap",
         "//perception:static_scan_renderer",
         "//planning/global:global_plan_scheduler",
@@ -70,3 +71,7 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# TEB and MPC (Ceres) through the suite; kept apart from
+# :local_planner_conformance_test so that each planner's session can add
+# its cases without touching the others'.

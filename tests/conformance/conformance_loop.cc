@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "core/status_macros.h"
 #include "perception/costmap.h"
 #include "perception/static_scan_renderer.h"
 #include "planning/global/global_plan_scheduler.h"
@@ -42,9 +43,8 @@ ConformanceCase MakeConformanceCase(absl::string_view label,
   c.label = std::string(label);
   c.checks = checks;
   c.options = options;
-  const absl::Status status =
-      ParseTextSpec(config_text, absl::StrCat("conformance case ", label),
-                    &c.config);
+  const absl::Status status = ParseTextSpec(
+      config_text, absl::StrCat("conformance case ", label), &c.config);
   if (!status.ok()) c.config_error = std::string(status.message());
   return c;
 }
@@ -71,70 +71,102 @@ bool DiscCollides(const OccupancyGrid& grid, const Vec2& p, double radius_m) {
   return false;
 }
 
+namespace {
+
+// What the loop builds once per scenario.
+struct LoopWorld {
+  std::optional<Costmap> costmap;
+  std::optional<StaticScanRenderer> renderer;
+  std::optional<SubgoalSampler> sampler;
+  std::optional<GlobalPlanScheduler> scheduler;
+};
+
+absl::Status BuildLoopWorld(const ConformanceScenario& scenario,
+                            const ConformanceOptions& options,
+                            LoopWorld* world) {
+  const perception::PerceptionConfig perception;
+  ASSIGN_OR_RETURN(Costmap costmap,
+                   Costmap::Create(scenario.known, perception));
+  world->costmap.emplace(std::move(costmap));
+  ASSIGN_OR_RETURN(
+      StaticScanRenderer renderer,
+      StaticScanRenderer::Create(scenario.truth,
+                                 BeamLayout::FromSpan(360, 0.0, 2 * M_PI, 3.5),
+                                 perception));
+  world->renderer.emplace(std::move(renderer));
+  planning::GlobalPlannerConfig global;
+  global.set_subgoal_lookahead_m(options.subgoal_lookahead_m);
+  ASSIGN_OR_RETURN(SubgoalSampler sampler, SubgoalSampler::Create(global));
+  world->sampler.emplace(sampler);
+  if (scenario.global_planner.has_value()) {
+    ASSIGN_OR_RETURN(GlobalPlanScheduler scheduler,
+                     GlobalPlanScheduler::Create(*scenario.global_planner));
+    world->scheduler.emplace(std::move(scheduler));
+  }
+  return absl::OkStatus();
+}
+
+// Follows `command` for one control period; false on a collision (then
+// recorded in `trace`).
+bool Advance(const ConformanceScenario& scenario,
+             const ConformanceOptions& options, double radius,
+             const Twist& command, Pose2* pose, ConformanceTrace* trace) {
+  const double dt = options.control_period_s / options.substeps;
+  for (int s = 0; s < options.substeps; ++s) {
+    *pose = Integrate(*pose, command, dt);
+    if (DiscCollides(scenario.truth, pose->position(), radius)) {
+      trace->collided = true;
+      trace->collision_pose = *pose;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 ConformanceTrace RunConformanceScenario(LocalPlanner& planner,
                                         const ConformanceScenario& scenario,
                                         const ConformanceOptions& options) {
   ConformanceTrace trace;
-  const perception::PerceptionConfig perception;
-  auto costmap = Costmap::Create(scenario.known, perception);
-  auto renderer = StaticScanRenderer::Create(
-      scenario.truth, BeamLayout::FromSpan(360, 0.0, 2 * M_PI, 3.5),
-      perception);
-  planning::GlobalPlannerConfig global;
-  global.set_subgoal_lookahead_m(options.subgoal_lookahead_m);
-  auto sampler = SubgoalSampler::Create(global);
-  if (!costmap.ok() || !renderer.ok() || !sampler.ok()) {
-    trace.error = "bad scenario: " + std::string(costmap.status().message()) +
-                  std::string(renderer.status().message());
+  LoopWorld world;
+  const absl::Status built = BuildLoopWorld(scenario, options, &world);
+  if (!built.ok()) {
+    trace.error = "bad scenario: " + std::string(built.message());
     return trace;
   }
-  std::optional<GlobalPlanScheduler> scheduler;
-  if (scenario.global_planner.has_value()) {
-    auto created = GlobalPlanScheduler::Create(*scenario.global_planner);
-    if (!created.ok()) {
-      trace.error = std::string(created.status().message());
-      return trace;
-    }
-    scheduler.emplace(*std::move(created));
-  }
   const std::vector<DynamicObstacle> no_obstacles;
-  const double radius = planner.robot().radius_m;
-  const double dt = options.control_period_s / options.substeps;
-  const int calls =
-      static_cast<int>(std::ceil(scenario.duration_s / options.control_period_s));
-  Pose2 pose = scenario.start;
-  Twist velocity = scenario.start_velocity;
+  const int calls = static_cast<int>(
+      std::ceil(scenario.duration_s / options.control_period_s));
+  LocalPlanInput input;
+  input.pose = scenario.start;
+  input.velocity = scenario.start_velocity;
+  input.goal = scenario.goal;
+  input.costmap = &*world.costmap;
+  input.obstacles = &no_obstacles;
   Scan scan;
+  input.scan = &scan;
   planner.Reset();
   for (int k = 0; k < calls; ++k) {
-    trace.poses.push_back(pose);
-    if (Distance(pose, scenario.goal) < options.goal_tolerance_m &&
-        !trace.reached_goal) {
+    trace.poses.push_back(input.pose);
+    if (!trace.reached_goal &&
+        Distance(input.pose, scenario.goal) < options.goal_tolerance_m) {
       trace.reached_goal = true;
       trace.reached_time_s = k * options.control_period_s;
       if (scenario.stop_at_goal) return trace;
     }
-    renderer->Render(pose, &scan);
-    const Path2* path = &scenario.path;
-    Pose2 subgoal;
-    if (scheduler.has_value()) {
-      trace.global_plans += scheduler->Update(k * options.control_period_s,
-                                              *costmap, pose, scenario.goal);
-      path = &scheduler->path();
-      subgoal = scheduler->Subgoal(pose, scenario.goal);
-    } else {
-      subgoal = sampler->Sample(scenario.path, pose, scenario.goal);
-    }
-    LocalPlanInput input;
     input.time_s = k * options.control_period_s;
-    input.pose = pose;
-    input.velocity = velocity;
-    input.scan = &scan;
-    input.costmap = &*costmap;
-    input.global_path = path;
-    input.subgoal = subgoal;
-    input.goal = scenario.goal;
-    input.obstacles = &no_obstacles;
+    world.renderer->Render(input.pose, &scan);
+    if (world.scheduler.has_value()) {
+      trace.global_plans += world.scheduler->Update(
+          input.time_s, *world.costmap, input.pose, scenario.goal);
+      input.global_path = &world.scheduler->path();
+      input.subgoal = world.scheduler->Subgoal(input.pose, scenario.goal);
+    } else {
+      input.global_path = &scenario.path;
+      input.subgoal =
+          world.sampler->Sample(scenario.path, input.pose, scenario.goal);
+    }
     auto result = planner.Plan(input);
     if (!result.ok()) {
       trace.error = std::string(result.status().message());
@@ -144,18 +176,13 @@ ConformanceTrace RunConformanceScenario(LocalPlanner& planner,
     trace.terminations.push_back(result->termination);
     trace.solve_ms.push_back(result->solve_ms);
     if (!Finite(result->command)) return trace;  // kLimits reports it
-    velocity = result->command;
-    for (int s = 0; s < options.substeps; ++s) {
-      pose = Integrate(pose, velocity, dt);
-      if (DiscCollides(scenario.truth, pose.position(), radius)) {
-        trace.collided = true;
-        trace.collision_pose = pose;
-        trace.poses.push_back(pose);
-        return trace;
-      }
+    input.velocity = result->command;
+    if (!Advance(scenario, options, planner.robot().radius_m, input.velocity,
+                 &input.pose, &trace)) {
+      break;
     }
   }
-  trace.poses.push_back(pose);
+  trace.poses.push_back(input.pose);
   return trace;
 }
 

@@ -39,8 +39,8 @@ TEST_P(DwaArenaTest, ReachesTheScenarioGoal) {
   EXPECT_TRUE(t.error.empty()) << t.error;
   EXPECT_FALSE(t.collided) << "at " << t.collision_pose.x << ", "
                            << t.collision_pose.y;
-  EXPECT_TRUE(t.reached_goal) << "ended at " << t.poses.back().x << ", "
-                              << t.poses.back().y;
+  EXPECT_TRUE(t.reached_goal)
+      << "ended at " << t.poses.back().x << ", " << t.poses.back().y;
   EXPECT_GT(t.global_plans, 1);
   RecordProperty("travel_time_s", std::to_string(t.reached_time_s));
   std::printf("%s: reached %d in %.1f s, %d global plans\n", map.c_str(),

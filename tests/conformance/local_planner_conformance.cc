@@ -47,7 +47,8 @@ Path2 StraightPath(const Pose2& a, const Pose2& b) {
   const double heading = std::atan2(b.y - a.y, b.x - a.x);
   for (int i = 0; i <= n; ++i) {
     const double f = static_cast<double>(i) / n;
-    path.push_back(Pose2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), heading});
+    path.push_back(
+        Pose2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), heading});
   }
   return path;
 }
@@ -132,8 +133,7 @@ std::string Describe(const ConformanceTrace& t) {
 void ExpectNoCollision(const ConformanceTrace& t, absl::string_view what) {
   EXPECT_TRUE(t.error.empty()) << what << ": Plan() failed " << Describe(t);
   EXPECT_FALSE(t.collided) << what << ": collision at (" << t.collision_pose.x
-                           << ", " << t.collision_pose.y << ") "
-                           << Describe(t);
+                           << ", " << t.collision_pose.y << ") " << Describe(t);
 }
 
 void ExpectWithinLimits(const ConformanceTrace& t, const Twist& start_velocity,
@@ -162,7 +162,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(LocalPlannerConformanceTest);
 
 namespace {
 
-#define AIO_SKIP_UNLESS(check)                                            \
+#define AIO_SKIP_UNLESS(check) \
   if (!GetParam().checks.Has(check)) GTEST_SKIP() << #check " disabled"
 
 TEST_P(LocalPlannerConformanceTest, StopsBeforeAWallInFront) {
@@ -187,10 +187,10 @@ TEST_P(LocalPlannerConformanceTest, ReachesAGoalInAnEmptyRoom) {
     s.duration_s = o.reach_time_limit_s;
     const ConformanceTrace t = RunConformanceScenario(*planner, s, o);
     ExpectNoCollision(t, "empty room");
-    EXPECT_TRUE(t.reached_goal) << "start heading " << theta << ": not within "
-                                << o.goal_tolerance_m << " m of the goal in "
-                                << o.reach_time_limit_s << " s, "
-                                << Describe(t);
+    EXPECT_TRUE(t.reached_goal)
+        << "start heading " << theta << ": not within " << o.goal_tolerance_m
+        << " m of the goal in " << o.reach_time_limit_s << " s, "
+        << Describe(t);
   }
 }
 

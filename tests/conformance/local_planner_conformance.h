@@ -6,7 +6,8 @@
 //      to the deps of :local_planner_conformance_test.
 //   2. tests/conformance/local_planner_conformance_test.cc: add, inside
 //      its namespace aio,
-//        AIO_LOCAL_PLANNER_CONFORMANCE(Teb, MakeConformanceCase("teb", "teb {}"));
+//        AIO_LOCAL_PLANNER_CONFORMANCE(Teb, MakeConformanceCase("teb", "teb
+//        {}"));
 //      The text is a proto::LocalPlannerConfig in text format. To skip
 //      checks your planner is not meant to pass, pass a ConformanceChecks
 //      as the third argument, e.g. ConformanceChecks::Only(kReachGoal);
@@ -121,12 +122,12 @@ struct ConformanceScenario {
 };
 
 struct ConformanceTrace {
-  std::vector<Pose2> poses;      // pose before each call, then the last one
-  std::vector<Twist> commands;   // one per call
+  std::vector<Pose2> poses;     // pose before each call, then the last one
+  std::vector<Twist> commands;  // one per call
   std::vector<PlanTermination> terminations;
   std::vector<double> solve_ms;
-  std::string error;         // first Plan() error, if any
-  int global_plans = 0;      // scheduler runs (with global_planner set)
+  std::string error;     // first Plan() error, if any
+  int global_plans = 0;  // scheduler runs (with global_planner set)
   bool collided = false;
   Pose2 collision_pose;
   bool reached_goal = false;
@@ -150,7 +151,7 @@ class LocalPlannerConformanceTest
 // Registers `...` (one or more ConformanceCase values) under `prefix`. Use
 // it inside namespace aio (gtest pastes the suite name into identifiers, so
 // it cannot be qualified).
-#define AIO_LOCAL_PLANNER_CONFORMANCE(prefix, ...)                   \
-  INSTANTIATE_TEST_SUITE_P(prefix, LocalPlannerConformanceTest,      \
-                           ::testing::Values(__VA_ARGS__),           \
+#define AIO_LOCAL_PLANNER_CONFORMANCE(prefix, ...)              \
+  INSTANTIATE_TEST_SUITE_P(prefix, LocalPlannerConformanceTest, \
+                           ::testing::Values(__VA_ARGS__),      \
                            ::aio::ConformanceCaseName)

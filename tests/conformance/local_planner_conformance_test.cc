@@ -15,4 +15,3 @@ AIO_LOCAL_PLANNER_CONFORMANCE(
 
 }  // namespace
 }  // namespace aio
-

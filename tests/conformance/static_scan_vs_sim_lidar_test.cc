@@ -27,8 +27,7 @@ void ExpectScansAgree(const OccupancyGrid& grid, uint32_t seed, int poses) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(grid.origin_x_m,
                                             grid.origin_x_m + grid.width_m()),
-      uy(grid.origin_y_m, grid.origin_y_m + grid.height_m()),
-      ut(-M_PI, M_PI);
+      uy(grid.origin_y_m, grid.origin_y_m + grid.height_m()), ut(-M_PI, M_PI);
   int checked = 0;
   Scan sim, ours;
   while (checked < poses) {

@@ -53,9 +53,9 @@ double BruteForceCost(const Costmap& map, int s, int t, double w,
                 (map.LethalCell(nx, y) || map.LethalCell(x, ny))) {
               continue;
             }
-            const double c = d[g.Index(x, y)] + std::hypot(dx, dy) *
-                                                    g.resolution_m *
-                                                    (1 + w * map.CellCost(nx, ny));
+            const double c =
+                d[g.Index(x, y)] + std::hypot(dx, dy) * g.resolution_m *
+                                       (1 + w * map.CellCost(nx, ny));
             if (c < d[g.Index(nx, ny)] - 1e-12) {
               d[g.Index(nx, ny)] = c;
               changed = true;
@@ -94,9 +94,12 @@ TEST(GridSearchPlannerTest, AStarAndDijkstraAreOptimalOnRandomGrids) {
     const Costmap map = MakeCostmap(g, 0.05, 0.25);
     std::uniform_int_distribution<int> ux(0, 10), uy(0, 8);
     int s, t;
-    do s = g.Index(ux(rng), uy(rng)); while (map.LethalCell(s % 11, s / 11));
-    do t = g.Index(ux(rng), uy(rng)); while (map.LethalCell(t % 11, t / 11));
-    const Vec2 ps = g.CellCenter(s % 11, s / 11), pt = g.CellCenter(t % 11, t / 11);
+    do s = g.Index(ux(rng), uy(rng));
+    while (map.LethalCell(s % 11, s / 11));
+    do t = g.Index(ux(rng), uy(rng));
+    while (map.LethalCell(t % 11, t / 11));
+    const Vec2 ps = g.CellCenter(s % 11, s / 11),
+               pt = g.CellCenter(t % 11, t / 11);
     const double expected = BruteForceCost(map, s, t, w, diagonal);
     for (bool astar : {true, false}) {
       auto planner = Make(astar, w, diagonal);
@@ -109,8 +112,8 @@ TEST(GridSearchPlannerTest, AStarAndDijkstraAreOptimalOnRandomGrids) {
         continue;
       }
       ASSERT_EQ(r.status, GlobalPlanStatus::kOk) << r.detail;
-      EXPECT_NEAR(r.cost, expected, 1e-9) << "trial " << trial << " astar "
-                                          << astar;
+      EXPECT_NEAR(r.cost, expected, 1e-9)
+          << "trial " << trial << " astar " << astar;
       if (s != t) ExpectPathIsValid(map, r.path);
       ++compared;
     }
@@ -241,7 +244,8 @@ TEST(GridSearchPlannerTest, RejectsBadConfigs) {
   config.mutable_astar()->set_cost_weight(-1);
   auto bad = GlobalPlanner::Create(config);
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("astar.cost_weight"), std::string::npos);
+  EXPECT_NE(bad.status().message().find("astar.cost_weight"),
+            std::string::npos);
   config.mutable_dijkstra()->set_cost_weight(1);
   auto ok = GlobalPlanner::Create(config);
   ASSERT_TRUE(ok.ok());

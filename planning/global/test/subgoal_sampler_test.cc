@@ -59,7 +59,8 @@ TEST(SubgoalSamplerTest, RejectsNegativeLookahead) {
   config.set_subgoal_lookahead_m(-1.0);
   auto s = SubgoalSampler::Create(config);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.status().message().find("subgoal_lookahead_m"), std::string::npos);
+  EXPECT_NE(s.status().message().find("subgoal_lookahead_m"),
+            std::string::npos);
 }
 
 }  // namespace

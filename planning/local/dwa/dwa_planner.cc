@@ -33,8 +33,8 @@ void SampleRange(double lo, double hi, int n, double extra,
 double SegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
-  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0)
-                              : 0.0;
+  const double u =
+      len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (a + u * ab - p).norm();
 }
 
@@ -45,7 +45,8 @@ absl::Status CheckConfig(const planning::DwaConfig& c) {
   };
   if (c.v_samples() < 1) return bad("v_samples", c.v_samples(), "must be >= 1");
   if (c.w_samples() < 1) return bad("w_samples", c.w_samples(), "must be >= 1");
-  if (!(c.sim_dt_s() > 0.0)) return bad("sim_dt_s", c.sim_dt_s(), "must be > 0");
+  if (!(c.sim_dt_s() > 0.0))
+    return bad("sim_dt_s", c.sim_dt_s(), "must be > 0");
   if (!(c.sim_time_s() >= c.sim_dt_s())) {
     return bad("sim_time_s", c.sim_time_s(), "must be >= sim_dt_s");
   }
@@ -217,10 +218,10 @@ double DwaPlanner::Score(const CallContext& ctx, double v, double clearance,
   const double clear =
       1.0 - std::clamp(clearance, 0.0, config_.clearance_cap_m()) /
                 config_.clearance_cap_m();
-  const double path =
-      seg_a_.empty() ? 0.0
-                     : std::min(1.0, PathDistance(end.position()) /
-                                         config_.path_distance_scale_m());
+  const double path = seg_a_.empty()
+                          ? 0.0
+                          : std::min(1.0, PathDistance(end.position()) /
+                                              config_.path_distance_scale_m());
   const RobotModel& r = robot();
   const double speed = (r.v_max_mps - v) / (r.v_max_mps - r.v_min_mps);
   return config_.goal_heading_weight() * heading +
@@ -234,9 +235,9 @@ DwaPlanner::CallContext DwaPlanner::PrepareCall(const LocalPlanInput& input) {
   const RobotModel& r = robot();
   CallContext ctx;
   ctx.input = &input;
-  ctx.reach_m = std::max(1e-6, std::max(std::abs(r.v_max_mps),
-                                        std::abs(r.v_min_mps)) *
-                                   config_.sim_time_s());
+  ctx.reach_m =
+      std::max(1e-6, std::max(std::abs(r.v_max_mps), std::abs(r.v_min_mps)) *
+                         config_.sim_time_s());
   BuildWindow(input.velocity);
   SelectPathSegments(input);
   ctx.target = input.subgoal.position();
@@ -265,8 +266,8 @@ DwaPlanner::CallContext DwaPlanner::PrepareCall(const LocalPlanInput& input) {
   constexpr double kEscapeToleranceM = 1e-4;
   const double start_clearance =
       clearance_.PointClearance(input.pose.position(), 0.0);
-  ctx.stop_below = std::min(config_.min_clearance_m(),
-                            start_clearance - kEscapeToleranceM);
+  ctx.stop_below =
+      std::min(config_.min_clearance_m(), start_clearance - kEscapeToleranceM);
   start_cos_ = std::cos(input.pose.theta);
   start_sin_ = std::sin(input.pose.theta);
   return ctx;

@@ -49,7 +49,7 @@ class DwaPlanner : public LocalPlanner {
     const LocalPlanInput* input = nullptr;
     Vec2 target = Vec2::Zero();  // the subgoal, or the local guide's carrot
     double start_goal_distance = 0.0;  // robot to target
-    double stop_below = 0.0;  // admissibility threshold on clearance
+    double stop_below = 0.0;           // admissibility threshold on clearance
     double reach_m = 0.0;
   };
 

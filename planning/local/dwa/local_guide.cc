@@ -37,8 +37,8 @@ void LocalGuide::MarkBlocked(const Costmap& costmap, const Scan* scan_or_null,
     const int pcy = static_cast<int>(std::floor((py - y0_) / res_));
     for (int cy = std::max(0, pcy - span); cy <= std::min(h_ - 1, pcy + span);
          ++cy) {
-      for (int cx = std::max(0, pcx - span);
-           cx <= std::min(w_ - 1, pcx + span); ++cx) {
+      for (int cx = std::max(0, pcx - span); cx <= std::min(w_ - 1, pcx + span);
+           ++cx) {
         const double dx = x0_ + (cx + 0.5) * res_ - px;
         const double dy = y0_ + (cy + 0.5) * res_ - py;
         if (dx * dx + dy * dy < r2) blocked_[cy * w_ + cx] = 1;
@@ -88,7 +88,8 @@ bool LocalGuide::Search(int from, int to) {
       if (nx < 0 || ny < 0 || nx >= w_ || ny >= h_) continue;
       const int nc = ny * w_ + nx;
       if (blocked_[nc] || closed_[nc]) continue;
-      if (i >= 4 && (blocked_[cy * w_ + nx] || blocked_[ny * w_ + cx])) continue;
+      if (i >= 4 && (blocked_[cy * w_ + nx] || blocked_[ny * w_ + cx]))
+        continue;
       const float ng = g_[c] + (i < 4 ? 1.0f : float(M_SQRT2));
       if (ng < g_[nc]) {
         g_[nc] = ng;
@@ -116,8 +117,10 @@ std::optional<Vec2> LocalGuide::Carrot(const Costmap& costmap, const Scan* scan,
   const double m = config_.guide_margin_m();
   x0_ = std::min(p.x(), target.x()) - m;
   y0_ = std::min(p.y(), target.y()) - m;
-  w_ = static_cast<int>(std::ceil((std::max(p.x(), target.x()) + m - x0_) / res_));
-  h_ = static_cast<int>(std::ceil((std::max(p.y(), target.y()) + m - y0_) / res_));
+  w_ = static_cast<int>(
+      std::ceil((std::max(p.x(), target.x()) + m - x0_) / res_));
+  h_ = static_cast<int>(
+      std::ceil((std::max(p.y(), target.y()) + m - y0_) / res_));
   MarkBlocked(costmap, scan, robot, inflation_m, no_hit_margin_m);
   auto cell = [&](const Vec2& q) {
     const int cx = std::clamp(int(std::floor((q.x() - x0_) / res_)), 0, w_ - 1);
@@ -136,7 +139,8 @@ std::optional<Vec2> LocalGuide::Carrot(const Costmap& costmap, const Scan* scan,
   for (int c = to; c != -1; c = parent_[c]) cells.push_back(c);
   std::reverse(cells.begin(), cells.end());
   for (int c : cells) {
-    route_.emplace_back(x0_ + (c % w_ + 0.5) * res_, y0_ + (c / w_ + 0.5) * res_);
+    route_.emplace_back(x0_ + (c % w_ + 0.5) * res_,
+                        y0_ + (c / w_ + 0.5) * res_);
   }
   double along = 0.0;
   for (size_t i = 1; i + 1 < route_.size(); ++i) {

@@ -101,8 +101,8 @@ float RolloutClearance::NearestSelected(float qx, float qy) const {
   }
   alignas(16) float lanes[4];
   _mm_store_ps(lanes, best);
-  const float b = std::min(std::min(lanes[0], lanes[1]),
-                           std::min(lanes[2], lanes[3]));
+  const float b =
+      std::min(std::min(lanes[0], lanes[1]), std::min(lanes[2], lanes[3]));
 #else
   float b = std::numeric_limits<float>::max();
   for (int i = 0; i < n; ++i) {

@@ -71,7 +71,7 @@ class RolloutClearance {
   };
 
   const Costmap* costmap_ = nullptr;
-  std::vector<Disc> discs_;  // obstacles that may matter this call
+  std::vector<Disc> discs_;     // obstacles that may matter this call
   Vec2 origin_ = Vec2::Zero();  // robot position; points are relative to it
   // Where DistanceAt is sqrt(2)-Lipschitz (see Reset).
   double inner_x0_ = 0, inner_y0_ = 0, inner_x1_ = 0, inner_y1_ = 0;

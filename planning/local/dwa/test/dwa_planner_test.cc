@@ -70,8 +70,10 @@ TEST(DwaPlannerTest, CommandsStayInsideTheDynamicWindow) {
     auto r = dwa->Plan(f.input);
     ASSERT_TRUE(r.ok()) << r.status();
     const Twist& c = r->command;
-    EXPECT_LE(std::abs(c.v - f.input.velocity.v), robot.acc_lin_mps2 * 0.1 + 1e-9);
-    EXPECT_LE(std::abs(c.w - f.input.velocity.w), robot.acc_ang_radps2 * 0.1 + 1e-9);
+    EXPECT_LE(std::abs(c.v - f.input.velocity.v),
+              robot.acc_lin_mps2 * 0.1 + 1e-9);
+    EXPECT_LE(std::abs(c.w - f.input.velocity.w),
+              robot.acc_ang_radps2 * 0.1 + 1e-9);
     EXPECT_GE(c.v, robot.v_min_mps);
     EXPECT_LE(c.v, robot.v_max_mps);
     EXPECT_LE(std::abs(c.w), robot.w_max_radps);
@@ -164,8 +166,7 @@ TEST(DwaPlannerTest, PredictedObstaclesChangeTheChoice) {
                std::abs(r->command.w) < 1e-9);
   for (size_t k = 0; k < r->trajectory.size(); ++k) {
     const Vec2 c = ped.position + ped.velocity * (0.1 * k);
-    EXPECT_GE((r->trajectory[k].position() - c).norm() - 0.6, 0.05 - 1e-6)
-        << k;
+    EXPECT_GE((r->trajectory[k].position() - c).norm() - 0.6, 0.05 - 1e-6) << k;
   }
 }
 

@@ -41,8 +41,8 @@ planning::DwaConfig Config() { return planning::DwaConfig(); }
 TEST(LocalGuideTest, LineOfSightGivesTheSubgoal) {
   const Costmap map = Open(100, 100);
   LocalGuide guide(Config());
-  const auto c = guide.Carrot(map, nullptr, Pose2{2, 5, 0}, Vec2(5, 5), 0.45,
-                              0.01);
+  const auto c =
+      guide.Carrot(map, nullptr, Pose2{2, 5, 0}, Vec2(5, 5), 0.45, 0.01);
   ASSERT_TRUE(c.has_value());
   EXPECT_NEAR((*c - Vec2(5, 5)).norm(), 0.0, 1e-12);
   EXPECT_FALSE(guide.detour());
@@ -52,8 +52,8 @@ TEST(LocalGuideTest, RoutesAroundAnObstacleSeenOnlyInTheScan) {
   const Costmap map = Open(100, 100);
   LocalGuide guide(Config());
   const Scan scan = WallAhead(0.5);  // wall x = 3 m, y in [4.5, 5.5]
-  const auto c = guide.Carrot(map, &scan, Pose2{2, 5, 0}, Vec2(5, 5), 0.45,
-                              0.01);
+  const auto c =
+      guide.Carrot(map, &scan, Pose2{2, 5, 0}, Vec2(5, 5), 0.45, 0.01);
   ASSERT_TRUE(c.has_value());
   EXPECT_TRUE(guide.detour());
   // The carrot lies off the blocked straight line, about 1 m along.
@@ -76,16 +76,16 @@ TEST(LocalGuideTest, NoRouteToABlockedOrEnclosedTarget) {
   // Target inside a static block.
   const Costmap map = Open(100, 100, 40, 40, 60, 60);
   LocalGuide guide(Config());
-  EXPECT_FALSE(guide.Carrot(map, nullptr, Pose2{1, 1, 0}, Vec2(5, 5), 0.45,
-                            0.01)
-                   .has_value());
+  EXPECT_FALSE(
+      guide.Carrot(map, nullptr, Pose2{1, 1, 0}, Vec2(5, 5), 0.45, 0.01)
+          .has_value());
 }
 
 TEST(LocalGuideTest, FarSubgoalsAreClampedToTheRange) {
   const Costmap map = Open(300, 100);
   LocalGuide guide(Config());  // guide_range_m 4
-  const auto c = guide.Carrot(map, nullptr, Pose2{1, 5, 0}, Vec2(25, 5), 0.45,
-                              0.01);
+  const auto c =
+      guide.Carrot(map, nullptr, Pose2{1, 5, 0}, Vec2(25, 5), 0.45, 0.01);
   ASSERT_TRUE(c.has_value());
   EXPECT_NEAR(c->x(), 5.0, 1e-9);
 }

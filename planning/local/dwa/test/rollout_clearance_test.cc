@@ -72,8 +72,8 @@ TEST(RolloutClearanceTest, EvaluateEqualsBruteForceMinimum) {
       }
       for (const DynamicObstacle& o : obstacles) {
         const Vec2 c = o.position + o.velocity * times[k];
-        d = std::min(d, std::hypot(poses[k].x - c.x(), poses[k].y - c.y()) -
-                            o.radius);
+        d = std::min(
+            d, std::hypot(poses[k].x - c.x(), poses[k].y - c.y()) - o.radius);
       }
       expected = std::min(expected, d - radius);
     }
@@ -83,9 +83,8 @@ TEST(RolloutClearanceTest, EvaluateEqualsBruteForceMinimum) {
       lo_y = std::min(lo_y, q.y), hi_y = std::max(hi_y, q.y);
     }
     rc.SelectNear(lo_x, lo_y, hi_x, hi_y);
-    const double got =
-        rc.Evaluate(poses.data(), times.data(), steps.data(), 10,
-                    -std::numeric_limits<double>::infinity());
+    const double got = rc.Evaluate(poses.data(), times.data(), steps.data(), 10,
+                                   -std::numeric_limits<double>::infinity());
     EXPECT_NEAR(got, expected, 1e-5) << "trial " << trial;
     // Early exit: with a threshold above the true minimum the result is
     // below the threshold.
