@@ -66,3 +66,10 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_library(
+    name = "distance_transform",
+    srcs = ["distance_transform.cc"],
+    hdrs = ["distance_transform.h"],
+    deps = [":occupancy_grid"],
+)

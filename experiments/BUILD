@@ -60,6 +60,8 @@ cc_library(
 PLANNERS = [
     "//planning/local/straight_line:straight_line_planner",
     "//planning/local/dwa:dwa_planner",
+    "//planning/local/teb:teb_planner",
+    "//learning/planners/drl:drl_planner",
 ]
 
 cc_binary(

@@ -18,6 +18,7 @@ cc_library(
     srcs = ["costmap.cc"],
     hdrs = ["costmap.h"],
     deps = [
+        "//core:distance_transform",
         ":perception_config_cc_proto",
         "//core:geometry",
         "//core:occupancy_grid",

@@ -5,47 +5,13 @@
 #include <limits>
 
 #include "absl/strings/str_cat.h"
+#include "core/distance_transform.h"
 
 namespace aio {
 namespace {
 
-constexpr double kInf = 1e20;
-
-// Squared 1-D distance transform of a sampled function (Felzenszwalb and
-// Huttenlocher 2012): out[q] = min_p (q - p)^2 + f[p].
-void DistanceTransform1D(const std::vector<double>& f, std::vector<double>* out,
-                         std::vector<int>* v, std::vector<double>* z) {
-  const int n = static_cast<int>(f.size());
-  int k = 0;
-  (*v)[0] = 0;
-  (*z)[0] = -kInf;
-  (*z)[1] = kInf;
-  for (int q = 1; q < n; ++q) {
-    double s;
-    while (true) {
-      const int p = (*v)[k];
-      s = ((f[q] + q * q) - (f[p] + p * p)) / (2.0 * (q - p));
-      if (s > (*z)[k] || k == 0) break;
-      --k;
-    }
-    if (s <= (*z)[k]) {  // k == 0 and the new parabola dominates
-      (*v)[0] = q;
-      (*z)[0] = -kInf;
-      (*z)[1] = kInf;
-      continue;
-    }
-    ++k;
-    (*v)[k] = q;
-    (*z)[k] = s;
-    (*z)[k + 1] = kInf;
-  }
-  k = 0;
-  for (int q = 0; q < n; ++q) {
-    while ((*z)[k + 1] < q) ++k;
-    const int p = (*v)[k];
-    (*out)[q] = (q - p) * (q - p) + f[p];
-  }
-}
+// Distance (in cells) reported when the map has no obstacle at all.
+constexpr double kNoObstacleCells = 1e10;
 
 }  // namespace
 
@@ -67,30 +33,16 @@ absl::StatusOr<Costmap> Costmap::Create(
   map.min_distance_m_ = config.min_distance_m();
   map.inflation_m_ = config.inflation_m();
   const int w = grid.width, h = grid.height;
-  std::vector<double> sq(static_cast<size_t>(w) * h);
-  for (size_t i = 0; i < sq.size(); ++i) sq[i] = grid.occupied[i] ? 0.0 : kInf;
-  const int n = std::max(w, h);
-  std::vector<double> f(n), d(n), z(n + 1);
-  std::vector<int> v(n);
-  // Columns, then rows (separable squared EDT).
-  f.resize(h);
-  d.resize(h);
-  for (int x = 0; x < w; ++x) {
-    for (int y = 0; y < h; ++y) f[y] = sq[y * w + x];
-    DistanceTransform1D(f, &d, &v, &z);
-    for (int y = 0; y < h; ++y) sq[y * w + x] = d[y];
-  }
-  f.resize(w);
-  d.resize(w);
+  const std::vector<int32_t> nearest = NearestOccupiedCells(grid);
+  map.distance_m_.resize(nearest.size());
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) f[x] = sq[y * w + x];
-    DistanceTransform1D(f, &d, &v, &z);
-    for (int x = 0; x < w; ++x) sq[y * w + x] = d[x];
-  }
-  map.distance_m_.resize(sq.size());
-  for (size_t i = 0; i < sq.size(); ++i) {
-    map.distance_m_[i] =
-        static_cast<float>(std::sqrt(sq[i]) * grid.resolution_m);
+    for (int x = 0; x < w; ++x) {
+      const int32_t o = nearest[grid.Index(x, y)];
+      map.distance_m_[grid.Index(x, y)] =
+          o < 0 ? static_cast<float>(kNoObstacleCells * grid.resolution_m)
+                : static_cast<float>(std::hypot(x - o % w, y - o / w) *
+                                     grid.resolution_m);
+    }
   }
   map.inv_resolution_ = 1.0 / grid.resolution_m;
   map.padded_distance_m_.assign(static_cast<size_t>(w + 2) * (h + 2), 0.0f);

@@ -6,6 +6,7 @@ proto_library(
     name = "local_planner_config_proto",
     srcs = ["local_planner_config.proto"],
     deps = [
+        "//learning/planners/drl:drl_config_proto",
         "//planning/local/dwa:dwa_config_proto",
         "//planning/local/mpc:mpc_config_proto",
         "//planning/local/straight_line:straight_line_config_proto",

@@ -18,6 +18,7 @@ cc_library(
     srcs = ["distance_field.cc"],
     hdrs = ["distance_field.h"],
     deps = [
+        "//core:distance_transform",
         "//core:geometry",
         "//core:occupancy_grid",
     ],

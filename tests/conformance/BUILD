@@ -75,3 +75,12 @@ cc_test(
 # TEB and MPC (Ceres) through the suite; kept apart from
 # :local_planner_conformance_test so that each planner's session can add
 # its cases without touching the others'.
+cc_test(
+    name = "teb_mpc_conformance_test",
+    srcs = ["teb_mpc_conformance_test.cc"],
+    deps = [
+        ":local_planner_conformance",
+        "//planning/local/teb:teb_planner",
+        "//third_party:gtest_main",
+    ],
+)

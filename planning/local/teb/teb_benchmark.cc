@@ -1,6 +1,8 @@
 // Per-call time of the TEB planner on the eval_indoor map (101 x 101 cells
 // of 0.3 m) with a 360-beam scan and 20 moving discs near the robot.
 //   bazel run -c opt //planning/local/teb:teb_benchmark
+#include <malloc.h>
+
 #include <memory>
 
 #include "benchmark/benchmark.h"
@@ -73,4 +75,15 @@ BENCHMARK(BM_TebDynamicAssociation)->Arg(5)->Arg(10)->Arg(15)->Arg(30)->Unit(ben
 }  // namespace
 }  // namespace aio
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // As the experiment binaries do (TOOLCHAIN.md): keep glibc from returning
+  // and re-faulting memory between calls.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 256 << 20);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,14 +1,20 @@
 #pragma once
 // Ceres residuals of the timed elastic band, after the g2o edges of
 // teb_local_planner. Each residual is sqrt(weight) * penalty, so that the
-// Ceres cost 1/2 sum r^2 is (half) the original weighted chi^2. Poses are
-// 3-blocks (x, y, theta), intervals 1-blocks (dt).
+// Ceres cost 1/2 sum r^2 is (half) the original weighted chi^2.
 //
-// Speed: Ceres' cost grows with the number of residual blocks far more than
-// with their size, so the edges are grouped: one SegmentCost per interval
-// (velocity, kinematics, time), one AccelerationCost per pair of intervals,
-// one PoseCost per pose (all its obstacles and via-points). All Jacobians
-// are analytic (checked against numeric differentiation in the tests).
+// Parameter layout (chosen for speed): one 4-block "knot" per pose,
+// k_i = (x_i, y_i, theta_i, u_i), where u_i encodes the time interval to
+// the next pose, dt_i = dt_min + exp(u_i / kLogIntervalScale) (unused in
+// the last knot). Ceres' cost per iteration grows with the number of
+// parameter blocks per residual block (its J^T J is assembled from block
+// pairs) and with the number of residual blocks, so poses and intervals
+// share blocks and all edges of a step of the band form one StepCost. All
+// Jacobians are analytic (checked against central differences in tests).
+//
+// The log interval keeps dt > dt_min without Ceres bounds (which switch on
+// projected line searches) or manifolds, and no step can collapse an
+// interval, where velocities and accelerations (~1/dt^2) blow up.
 
 #include <vector>
 
@@ -18,18 +24,30 @@
 namespace aio {
 namespace teb {
 
+constexpr int kKnotSize = 4;
+// Scales u so that its Jacobian columns stay small relative to the poses':
+// a trust-region step then changes an interval by ~10% at most.
+constexpr double kLogIntervalScale = 10.0;
+
+// dt = dt_min + exp(u / kLogIntervalScale) and d dt / du; false when u is
+// absurdly large (or NaN).
+bool IntervalFromLog(double u, double dt_min, double* dt, double* ddt_du);
+double LogFromInterval(double dt, double dt_min);
+
 struct Limits {
   double v_min = -0.15, v_max = 0.3, w_max = 2.7;
   double acc_v = 2.5, acc_w = 3.2;
   double eps = 0.1;
+  double dt_min = 0.01;
 };
 
 // Velocities of the motion a -> b in dt and their gradients with respect to
-// (xa, ya, theta_a, xb, yb, theta_b, dt). v is the chord over dt, signed by
-// a smooth sign of the motion's direction relative to heading a: unlike the
-// original (sigmoid of 100 x the projection in metres, which shrinks the
-// velocity of 9 cm steps by 10%), the sigmoid's argument is 100 x the
-// cosine of the angle, so the factor is ~0.99 for any step length.
+// (xa, ya, theta_a, xb, yb, theta_b, dt). v is the chord's projection on
+// the mean heading over dt: the signed chord speed whenever the
+// non-holonomic constraint holds, and smooth everywhere. (The original
+// multiplies the chord by a sigmoid of 100 x its projection on heading a,
+// which under-reports 9 cm steps by 10% and, normalised, has huge
+// gradients for turns on the spot.)
 struct SegmentVelocity {
   double v = 0.0, w = 0.0;
   double dv[7] = {0}, dw[7] = {0};
@@ -42,107 +60,80 @@ SegmentVelocity ComputeSegmentVelocity(const double* a, const double* b,
 double PenaltyInterval(double x, double lo, double hi, double eps,
                        double* slope);
 
-// Velocity limits (EdgeVelocity), non-holonomic kinematics and forward
-// driving (EdgeKinematicsDiffDrive), time (EdgeTimeOptimal) and, when its
-// weight is positive, path length (EdgeShortestPath).
-// Blocks: pose a, pose b, dt. Residuals: 5, or 6 with the path length.
-class SegmentCost : public ceres::CostFunction {
+// Weights and margins of an obstacle clearance d (footprint to obstacle
+// surface): residuals sqrt_w * max(0, min_dist + eps - d) and
+// sqrt_w_inflation * max(0, inflation_dist - d) (EdgeInflatedObstacle).
+struct ObstacleParams {
+  double min_dist = 0.3, eps = 0.1, inflation_dist = 0.6;
+  double sqrt_w = 1.0, sqrt_w_inflation = 0.0;
+};
+
+// Writes the two clearance residuals for d and their derivatives by d.
+void ClearanceResiduals(double d, const ObstacleParams& params, double* r,
+                        double* dr_dd);
+
+// A disc obstacle: centre, radius and the weights it is penalised with.
+struct DiscObstacle {
+  Vec2 centre;
+  double radius;
+  ObstacleParams params;
+};
+
+// All the edges of one step of the band, in one residual block over knots
+// a = k_i, b = k_{i+1} and, unless b is the goal, c = k_{i+2}:
+//  - segment a-b: velocity limits (EdgeVelocity), non-holonomic kinematics
+//    and forward driving (EdgeKinematicsDiffDrive), time (EdgeTimeOptimal),
+//    path length when weighted (EdgeShortestPath), and the clearance of the
+//    segment (the footprint swept along it) from static obstacles;
+//  - acceleration over a-b-c (EdgeAcceleration), and from the robot's
+//    velocity at a (first step) or to a known velocity at b (last step);
+//  - pose b: dynamic obstacles at the position predicted for b's time
+//    (EdgeDynamicObstacle) and via-points, r = sqrt(w) (p - v).
+// Static obstacles act on segments rather than poses (as the original
+// does): a pose-only term lets the poses slide apart along the band and
+// leaves one long segment straight through the obstacle.
+class StepCost : public ceres::CostFunction {
  public:
   struct Weights {  // square roots of the weights
     double v = 0, w = 0, nh = 0, fd = 0, time = 0, length = 0;
+    double acc_v = 0, acc_w = 0;
   };
-  SegmentCost(const Limits& lim, const Weights& weights);
-  bool Evaluate(double const* const* p, double* r, double** j) const override;
-
- private:
-  Limits lim_;
-  Weights s_;
-};
-
-// Acceleration limits (EdgeAcceleration). Blocks: poses a, b, c, dt1, dt2.
-class AccelerationCost : public ceres::SizedCostFunction<2, 3, 3, 3, 1, 1> {
- public:
-  AccelerationCost(const Limits& lim, double sqrt_wv, double sqrt_ww)
-      : lim_(lim), s_v_(sqrt_wv), s_w_(sqrt_ww) {}
-  bool Evaluate(double const* const* p, double* r, double** j) const override;
-
- private:
-  Limits lim_;
-  double s_v_, s_w_;
-};
-
-// Acceleration from a known velocity at pose a (the robot's, start) or to a
-// known velocity at pose b (zero at the final goal).
-// Blocks: pose a, pose b, dt.
-class BoundaryAccelerationCost : public ceres::SizedCostFunction<2, 3, 3, 1> {
- public:
-  BoundaryAccelerationCost(const Limits& lim, double sqrt_wv, double sqrt_ww,
-                           const Twist& known, bool known_is_start)
-      : lim_(lim), s_v_(sqrt_wv), s_w_(sqrt_ww), known_(known),
-        sign_(known_is_start ? 1.0 : -1.0) {}
-  bool Evaluate(double const* const* p, double* r, double** j) const override;
-
- private:
-  Limits lim_;
-  double s_v_, s_w_;
-  Twist known_;
-  double sign_;
-};
-
-// Everything acting on one pose alone. Obstacles are discs (centre,
-// radius); the footprint clearance d = |p - c| - radius - footprint gets
-// two residuals, the shortfall below min_dist (+eps) and below
-// inflation_dist (EdgeInflatedObstacle, EdgeDynamicObstacle with the
-// position predicted at the pose's time). Via-points pull with
-// r = sqrt(w) (p - v) (EdgeViaPoint). Block: pose.
-class PoseCost : public ceres::CostFunction {
- public:
-  struct ObstacleParams {
-    double min_dist = 0.3, eps = 0.1, inflation_dist = 0.6;
-    double sqrt_w = 1.0, sqrt_w_inflation = 0.0;
-  };
-  explicit PoseCost(double footprint_radius);
-  void AddObstacle(const Vec2& centre, double radius,
-                   const ObstacleParams& params);
+  // `with_next`: the block has knot c and the acceleration a-b-c.
+  StepCost(const Limits& lim, const Weights& weights, double footprint_radius,
+           bool with_next);
+  void SetStartVelocity(const Twist& v);  // acceleration from v at a
+  void SetGoalVelocity(const Twist& v);   // acceleration to v at b
+  void AddSegmentObstacle(const DiscObstacle& obstacle);
+  void AddPoseObstacle(const DiscObstacle& obstacle);
   void AddViaPoint(const Vec2& via, double sqrt_w);
-  bool empty() const { return obstacles_.empty() && vias_.empty(); }
-  // Call after the last Add*; fixes the residual count.
+  // Call after the last Set/Add; fixes the residual count.
   void Finalize();
   bool Evaluate(double const* const* p, double* r, double** j) const override;
 
  private:
-  struct Obstacle {
-    Vec2 centre;
-    double radius;
-    ObstacleParams params;
-  };
+  class Rows;
+  void SegmentTerms(const double* a, const double* b,
+                    const SegmentVelocity& sv, double dt, double ddt,
+                    Rows* rows) const;
+  void SegmentObstacles(const double* a, const double* b, Rows* rows) const;
+  void AccelerationTerms(const double* const* p, const SegmentVelocity& s1,
+                         double dt1, double ddt1, Rows* rows) const;
+  void BoundaryTerms(const SegmentVelocity& sv, double dt, double ddt,
+                     Rows* rows) const;
+  void PoseTerms(const double* b, Rows* rows) const;
+
+  Limits lim_;
+  Weights s_;
+  double footprint_;
+  bool with_next_;
+  bool has_start_ = false, has_goal_ = false;
+  Twist start_, goal_;
+  std::vector<DiscObstacle> segment_obstacles_, pose_obstacles_;
   struct Via {
     Vec2 point;
     double sqrt_w;
   };
-  double footprint_;
-  std::vector<Obstacle> obstacles_;
   std::vector<Via> vias_;
-};
-
-// Keeps a time interval above dt_min without Ceres bounds (which switch on
-// projected line searches): Plus(x, d) = x + d for d >= 0 and
-// m + (x - m) exp(d / (x - m)) for d < 0 (m = dt_min), a C1 retraction with
-// unit derivative at d = 0.
-class IntervalManifold : public ceres::Manifold {
- public:
-  explicit IntervalManifold(double dt_min) : m_(dt_min) {}
-  int AmbientSize() const override { return 1; }
-  int TangentSize() const override { return 1; }
-  bool Plus(const double* x, const double* delta,
-            double* x_plus_delta) const override;
-  bool PlusJacobian(const double* x, double* jacobian) const override;
-  bool Minus(const double* y, const double* x,
-             double* y_minus_x) const override;
-  bool MinusJacobian(const double* x, double* jacobian) const override;
-
- private:
-  double m_;
 };
 
 }  // namespace teb

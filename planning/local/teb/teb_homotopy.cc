@@ -1,16 +1,72 @@
-// Homotopy-class exploration of TebPlanner (see teb_planner.h).
+// Homotopy-class exploration of TebPlanner (see teb_planner.h and the
+// homotopy fields of TebConfig): candidate bands on either side of an
+// obstacle, the cheapest collision-free one wins.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planning/local/teb/teb_planner.h"
 
 namespace aio {
+namespace {
+
+constexpr double kSearchStepM = 0.1;
+
+}  // namespace
+
+double TebPlanner::StaticClearance(const Vec2& p) const {
+  double d;
+  obstacles_.Nearest(p, robot().radius_m + 2.0, &d);
+  return d - robot().radius_m;
+}
+
+bool TebPlanner::FindContact(const TimedElasticBand& band, double threshold,
+                             Vec2* where, Vec2* dir) const {
+  const double step = 0.5 * robot().radius_m;
+  double best = threshold;
+  bool found = false;
+  for (int i = 1; i < band.size(); ++i) {
+    const Vec2 a(band.pose(i - 1)[0], band.pose(i - 1)[1]);
+    const Vec2 b(band.pose(i)[0], band.pose(i)[1]);
+    const double len = (b - a).norm();
+    const int samples = 1 + static_cast<int>(len / step);
+    for (int k = 1; k <= samples; ++k) {
+      const Vec2 p = a + (static_cast<double>(k) / samples) * (b - a);
+      const double c = StaticClearance(p);
+      if (c >= best) continue;
+      best = c;
+      found = true;
+      *where = p;
+      *dir = len > 1e-6 ? Vec2((b - a) / len)
+                        : Vec2(std::cos(band.pose(i)[2]), std::sin(band.pose(i)[2]));
+    }
+    // Blockages: the first one along the band is the one to get around.
+    if (found && threshold <= 0.0) return true;
+  }
+  return found;
+}
 
 std::vector<std::vector<Vec2>> TebPlanner::AlternativePolylines(
-    const LocalPlanInput& input, const BandGoal& goal) const {
+    const LocalPlanInput& input, const BandGoal& goal, const Vec2& where,
+    const Vec2& dir) const {
+  std::vector<std::vector<Vec2>> out;
+  out.push_back(goal.polyline);  // afresh along the global path
+  const Vec2 normal(-dir.y(), dir.x());
+  const double wanted =
+      config_.min_obstacle_dist_m() + config_.penalty_epsilon();
+  const OccupancyGrid& grid = input.costmap->grid();
+  for (double side : {1.0, -1.0}) {
+    for (double s = kSearchStepM; s <= config_.homotopy_obstacle_search_dist_m();
+         s += kSearchStepM) {
+      const Vec2 q = where + side * s * normal;
+      if (grid.OccupiedAt(q.x(), q.y())) break;  // the side is walled off
+      if (StaticClearance(q) < wanted) continue;
+      out.push_back({q, goal.polyline.back()});
+      break;
+    }
+  }
   (void)input;
-  (void)goal;
-  return {};
+  return out;
 }
 
 TebSolveStats TebPlanner::OptimizeCandidates(const LocalPlanInput& input,
@@ -19,10 +75,50 @@ TebSolveStats TebPlanner::OptimizeCandidates(const LocalPlanInput& input,
                                              int* iterations) {
   TebSolveStats stats = optimizer_.Optimize(problem, &band_);
   *iterations += stats.iterations;
-  if (!config_.enable_homotopy_class_planning()) return stats;
-  (void)input;
-  (void)goal;
-  return stats;
+  const bool always = config_.enable_homotopy_class_planning();
+  if (!always && !config_.explore_detours_when_blocked()) return stats;
+  Vec2 where, dir;
+  const bool blocked = stats.usable && FindContact(band_, 0.0, &where, &dir);
+  if (!blocked && !always && stats.usable) return stats;
+  if (!blocked && stats.usable &&
+      !FindContact(band_, config_.inflation_dist_m(), &where, &dir)) {
+    return stats;  // nothing near the band to go around
+  }
+  if (!stats.usable) {  // seed the detours where the path starts
+    where = input.pose.position();
+    dir = Vec2(std::cos(input.pose.theta), std::sin(input.pose.theta));
+  }
+  Candidate best;
+  best.band = band_;
+  best.stats = stats;
+  best.blocked = blocked || !stats.usable;
+  best.cost = stats.usable ? optimizer_.Cost(problem, band_)
+                           : std::numeric_limits<double>::infinity();
+  const double current_cost = best.cost;
+  std::vector<std::vector<Vec2>> polylines =
+      AlternativePolylines(input, goal, where, dir);
+  const size_t budget = static_cast<size_t>(config_.max_number_classes() - 1);
+  if (polylines.size() > budget) polylines.resize(budget);
+  for (const std::vector<Vec2>& polyline : polylines) {
+    Candidate c;
+    InitBand(input.pose, polyline, goal.pose.theta, &c.band);
+    c.stats = optimizer_.Optimize(problem, &c.band);
+    *iterations += c.stats.iterations;
+    if (!c.stats.usable) continue;
+    c.blocked = FindContact(c.band, 0.0, &where, &dir);
+    c.cost = optimizer_.Cost(problem, c.band);
+    // Unblocked beats blocked; then cost, with hysteresis against the
+    // current band so that the choice does not flicker between calls.
+    const double bar = best.blocked || best.cost != current_cost
+                           ? best.cost
+                           : config_.selection_cost_hysteresis() * best.cost;
+    if ((best.blocked && !c.blocked) ||
+        (best.blocked == c.blocked && c.cost < bar)) {
+      best = std::move(c);
+    }
+  }
+  band_ = std::move(best.band);
+  return best.stats;
 }
 
 }  // namespace aio

@@ -38,10 +38,16 @@ class TebOptimizer {
 
   // The Ceres cost of `band` under the final outer iteration's weights
   // (no optimisation), for comparing candidate bands.
-  double Cost(const TebProblem& problem, TimedElasticBand* band) const;
+  double Cost(const TebProblem& problem, const TimedElasticBand& band) const;
 
  private:
   class Builder;
+
+  // Band <-> Ceres parameters (see teb_costs.h). FromKnots fails on
+  // non-finite values.
+  void ToKnots(const TimedElasticBand& band, std::vector<double>* knots) const;
+  bool FromKnots(const std::vector<double>& knots,
+                 TimedElasticBand* band) const;
 
   planning::TebConfig config_;
   RobotModel robot_;

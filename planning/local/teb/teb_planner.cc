@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "absl/strings/str_cat.h"
 #include "planning/local/local_planner_registry.h"
@@ -57,7 +55,8 @@ absl::Status Validate(const TebConfig& c) {
       Check(c.inner_iterations() >= 1, "inner_iterations", c.inner_iterations(), ">= 1"),
       Check(c.outer_iterations() >= 1, "outer_iterations", c.outer_iterations(), ">= 1"),
       Check(c.initial_trust_region_radius() > 0.0, "initial_trust_region_radius", c.initial_trust_region_radius(), "> 0"),
-      Check(c.max_lm_trials_per_iteration() >= 1, "max_lm_trials_per_iteration", c.max_lm_trials_per_iteration(), ">= 1"),
+      Check(c.max_trust_region_radius() >= c.initial_trust_region_radius(), "max_trust_region_radius", c.max_trust_region_radius(), ">= initial_trust_region_radius"),
+      Check(c.function_tolerance() >= 0.0, "function_tolerance", c.function_tolerance(), ">= 0"),
       Check(c.weight_adapt_factor() >= 1.0, "weight_adapt_factor", c.weight_adapt_factor(), ">= 1"),
       Check(c.dt_ref_s() > 0.0, "dt_ref_s", c.dt_ref_s(), "> 0"),
       Check(c.dt_hysteresis_s() < c.dt_ref_s(), "dt_hysteresis_s", c.dt_hysteresis_s(), "< dt_ref_s"),
@@ -74,13 +73,14 @@ absl::Status Validate(const TebConfig& c) {
       Check(c.inflation_dist_m() >= c.min_obstacle_dist_m(), "inflation_dist_m", c.inflation_dist_m(), ">= min_obstacle_dist_m"),
       Check(c.dynamic_obstacle_inflation_dist_m() >= c.min_obstacle_dist_m(), "dynamic_obstacle_inflation_dist_m", c.dynamic_obstacle_inflation_dist_m(), ">= min_obstacle_dist_m"),
       Check(c.obstacle_association_cutoff_factor() >= 1.0, "obstacle_association_cutoff_factor", c.obstacle_association_cutoff_factor(), ">= 1"),
+      Check(c.dynamic_obstacle_prediction_horizon_s() >= 0.0, "dynamic_obstacle_prediction_horizon_s", c.dynamic_obstacle_prediction_horizon_s(), ">= 0"),
       Check(c.dynamic_obstacle_association_dist_m() >= 0.0, "dynamic_obstacle_association_dist_m", c.dynamic_obstacle_association_dist_m(), ">= 0"),
       Check(c.obstacle_bucket_size_m() > 0.0, "obstacle_bucket_size_m", c.obstacle_bucket_size_m(), "> 0"),
       Check(c.feasibility_check_no_poses() >= 0, "feasibility_check_no_poses", c.feasibility_check_no_poses(), ">= 0"),
       Check(c.control_period_s() > 0.0, "control_period_s", c.control_period_s(), "> 0"),
       Check(c.max_number_classes() >= 1, "max_number_classes", c.max_number_classes(), ">= 1"),
       Check(c.homotopy_obstacle_search_dist_m() >= 0.0, "homotopy_obstacle_search_dist_m", c.homotopy_obstacle_search_dist_m(), ">= 0"),
-      Check(c.selection_cost_hysteresis() > 0.0, "selection_cost_hysteresis", c.selection_cost_hysteresis(), "> 0"),
+      Check(c.selection_cost_hysteresis() > 0.0 && c.selection_cost_hysteresis() <= 1.0, "selection_cost_hysteresis", c.selection_cost_hysteresis(), "in (0, 1]"),
   };
   for (const absl::Status& s : checks) {
     if (!s.ok()) return s;
@@ -253,29 +253,34 @@ bool TebPlanner::Feasible(const TimedElasticBand& band,
                           const Costmap& costmap) const {
   const int n = std::min(band.size(), config_.feasibility_check_no_poses());
   const double r = robot().radius_m;
-  // Clearance of the footprint at p (negative: overlap) at time t.
   const OccupancyGrid& grid = costmap.grid();
+  // Clearance of the footprint at p (negative: overlap) at time t.
   auto clearance = [&](const Vec2& p, double t) {
-    // Inside a wall or off the map: a collision however far the outline.
-    if (grid.OccupiedAt(p.x(), p.y())) return -r - 1.0;
     double d;
     obstacles_.Nearest(p, r + 1.0, &d);
-    for (const DynamicObstacle& o : obstacles_.dynamic()) {
-      d = std::min(d, (o.position + t * o.velocity - p).norm() - o.radius);
+    if (t <= config_.dynamic_obstacle_prediction_horizon_s()) {
+      for (const DynamicObstacle& o : obstacles_.dynamic()) {
+        d = std::min(d, (o.position + t * o.velocity - p).norm() - o.radius);
+      }
     }
     return d - r;
   };
   auto position = [&](int i) { return Vec2(band.pose(i)[0], band.pose(i)[1]); };
   const double c0 = clearance(position(0), 0.0);
+  const bool start_in_wall = grid.OccupiedAt(band.pose(0)[0], band.pose(0)[1]);
   double t = 0.0;
-  for (int i = 1; i < n; ++i) {
+  for (int i = 1; i < band.size(); ++i) {
     // Sample the segment too, so that a long jump cannot skip a wall.
     const Vec2 a = position(i - 1), b = position(i);
     const int samples = 1 + static_cast<int>((b - a).norm() / (0.5 * r));
     for (int k = 1; k <= samples; ++k) {
       const double s = static_cast<double>(k) / samples;
-      const double c = clearance(a + s * (b - a), t + s * band.dt(i - 1));
-      // Overlap is allowed only while it shrinks (leaving a collision).
+      const Vec2 p = a + s * (b - a);
+      // Anywhere: a band through a wall (or off the map) cannot be driven.
+      if (!start_in_wall && grid.OccupiedAt(p.x(), p.y())) return false;
+      if (i >= n) continue;
+      // Near term: footprint overlap, allowed only while it shrinks.
+      const double c = clearance(p, t + s * band.dt(i - 1));
       if (c < 0.0 && c < c0 - 1e-3) return false;
     }
     t += band.dt(i - 1);
@@ -284,14 +289,27 @@ bool TebPlanner::Feasible(const TimedElasticBand& band,
 }
 
 Twist TebPlanner::BandCommand(const TimedElasticBand& band) const {
+  // The motion from pose 0 to the first pose at least one control period
+  // ahead: usually pose 1 (dt_ref > control period), as in the original;
+  // later when the first intervals have collapsed (e.g. the band waits an
+  // instant before turning on the spot), which would otherwise command a
+  // standstill forever.
+  int k = 1;
+  double dt = band.dt(0);
+  while (dt < config_.control_period_s() && k + 1 < band.size()) {
+    dt += band.dt(k++);
+  }
   const auto& a = band.pose(0);
-  const auto& b = band.pose(1);
-  const double dt = band.dt(0);
+  const auto& b = band.pose(k);
   const Vec2 delta(b[0] - a[0], b[1] - a[1]);
   const double dir = delta.x() * std::cos(a[2]) + delta.y() * std::sin(a[2]);
+  double turn = 0.0;  // summed, so that turns beyond pi are kept
+  for (int i = 0; i < k; ++i) {
+    turn += WrapAngle(band.pose(i + 1)[2] - band.pose(i)[2]);
+  }
   Twist cmd;
   cmd.v = (dir >= 0.0 ? 1.0 : -1.0) * delta.norm() / dt;
-  cmd.w = WrapAngle(b[2] - a[2]) / dt;
+  cmd.w = turn / dt;
   return cmd;
 }
 
@@ -315,18 +333,18 @@ LocalPlanResult TebPlanner::DoPlan(const LocalPlanInput& input) {
   PrepareBand(input, goal);
   TebProblem problem;
   problem.obstacles = &obstacles_;
-  problem.via_points = goal.via_points;
+  // Via-points in or near an obstacle (the path runs through something the
+  // map lacks) would pull the band into it.
+  for (const Vec2& v : goal.via_points) {
+    if (StaticClearance(v) >= config_.min_obstacle_dist_m()) {
+      problem.via_points.push_back(v);
+    }
+  }
   problem.start_velocity = input.velocity;
   problem.zero_goal_velocity = goal.zero_velocity;
   int iterations = 0;
   const TebSolveStats stats =
       OptimizeCandidates(input, goal, problem, &iterations);
-  if (getenv("TEB_DEBUG2")) {
-    double ds; obstacles_.Nearest(input.pose.position(), 5, &ds);
-    double dd = 1e9; for (auto& o : obstacles_.dynamic()) dd = std::min(dd, (o.position - input.pose.position()).norm() - o.radius);
-    fprintf(stderr, "usable %d size %d feasible %d t=%g pose %g %g %g static %g dyn %g\n", stats.usable, band_.size(), band_.size() >= 2 && Feasible(band_, *input.costmap), input.time_s, input.pose.x, input.pose.y, input.pose.theta, ds, dd);
-    if (band_.size() >= 2 && !Feasible(band_, *input.costmap)) { for (int i = 0; i < 6; ++i) fprintf(stderr, "  %g %g %g dt %g\n", band_.pose(i)[0], band_.pose(i)[1], band_.pose(i)[2], band_.dt(i)); }
-  }
   if (!stats.usable || band_.size() < 2 || !Feasible(band_, *input.costmap)) {
     band_.Clear();
     LocalPlanResult result = Stop(input);

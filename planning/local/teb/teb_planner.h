@@ -8,9 +8,10 @@
 // first poses for collisions and command the velocity implied by the first
 // two poses, clamped to the robot's limits.
 //
-// Infeasible (solver failure, NaNs, or a collision among the first
-// feasibility_check_no_poses poses): a decelerating stop command with
-// termination kInfeasible, and the band is dropped.
+// Infeasible (solver failure, NaNs, a collision among the first
+// feasibility_check_no_poses poses, or a band through a wall anywhere): a
+// decelerating stop command with termination kInfeasible, and the band is
+// dropped.
 //
 // With enable_homotopy_class_planning, candidate bands are also initialised
 // around the nearest obstacles on either side and the cheapest wins.
@@ -49,6 +50,7 @@ class TebPlanner : public LocalPlanner {
     TimedElasticBand band;
     TebSolveStats stats;
     double cost = 0.0;
+    bool blocked = false;  // runs through a static or scan obstacle
   };
 
   TebPlanner(std::string name, const RobotModel& robot,
@@ -61,13 +63,23 @@ class TebPlanner : public LocalPlanner {
                 double goal_theta, TimedElasticBand* band) const;
   // Warm start from band_ when it still fits, else a fresh band.
   void PrepareBand(const LocalPlanInput& input, const BandGoal& goal);
-  // Homotopy exploration: optimises band_ and the alternatives, keeps the
-  // cheapest in band_. Returns the stats of the kept band.
+  // Optimises band_ and, when the homotopy settings ask for it, the
+  // alternatives; keeps the best in band_. Returns the stats of the kept
+  // band; adds all solver iterations to `iterations`.
   TebSolveStats OptimizeCandidates(const LocalPlanInput& input,
                                    const BandGoal& goal,
                                    const TebProblem& problem, int* iterations);
+  // Initial polylines of the alternatives: along the global path afresh,
+  // and around `where` (on the band, heading `dir`) on either side.
   std::vector<std::vector<Vec2>> AlternativePolylines(
-      const LocalPlanInput& input, const BandGoal& goal) const;
+      const LocalPlanInput& input, const BandGoal& goal, const Vec2& where,
+      const Vec2& dir) const;
+  // Footprint clearance from static and scan obstacles at p.
+  double StaticClearance(const Vec2& p) const;
+  // The band sample (beyond pose 0) with the smallest clearance below
+  // `threshold`; with threshold <= 0, the first blockage along the band.
+  bool FindContact(const TimedElasticBand& band, double threshold, Vec2* where,
+                   Vec2* dir) const;
   bool Feasible(const TimedElasticBand& band, const Costmap& costmap) const;
   Twist BandCommand(const TimedElasticBand& band) const;
   LocalPlanResult Stop(const LocalPlanInput& input) const;

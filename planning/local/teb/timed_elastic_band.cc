@@ -102,8 +102,40 @@ bool TimedElasticBand::PruneToStart(const Pose2& start, int min_samples,
     poses_.erase(poses_.begin() + 1, poses_.begin() + nearest + 1);
     dts_.erase(dts_.begin(), dts_.begin() + nearest);
   }
+  // Idle leading intervals (a band that "waits" before moving) would be
+  // commanded as a standstill on every call.
+  while (size() > min_samples && IsIdle(0)) {
+    poses_.erase(poses_.begin() + 1);
+    dts_.erase(dts_.begin());
+  }
+  // The robot is part-way along the first segment: only the rest of its
+  // interval is left. (Otherwise the first velocity, hence the command,
+  // shrinks on every call when the robot lags behind the band.)
+  dts_[0] *= 1.0 - ProgressAlongFirstSegment(start);
   poses_[0] = {start.x, start.y, start.theta};
   return true;
+}
+
+bool TimedElasticBand::IsIdle(int i) const {
+  const PoseBlock& a = poses_[i];
+  const PoseBlock& b = poses_[i + 1];
+  return std::hypot(b[0] - a[0], b[1] - a[1]) < 1e-3 &&
+         std::abs(WrapAngle(b[2] - a[2])) < 1e-3;
+}
+
+double TimedElasticBand::ProgressAlongFirstSegment(const Pose2& p) const {
+  const PoseBlock& a = poses_[0];
+  const PoseBlock& b = poses_[1];
+  const Vec2 ab(b[0] - a[0], b[1] - a[1]);
+  double f;
+  if (ab.squaredNorm() > 1e-8) {
+    f = (Vec2(p.x - a[0], p.y - a[1])).dot(ab) / ab.squaredNorm();
+  } else {
+    const double turn = WrapAngle(b[2] - a[2]);
+    f = std::abs(turn) > 1e-6 ? WrapAngle(p.theta - a[2]) / turn : 0.0;
+  }
+  // Keep a sliver of the interval: AutoResize merges it away.
+  return std::clamp(f, 0.0, 0.9);
 }
 
 void TimedElasticBand::Insert(int i, const PoseBlock& p, double dt_before) {

@@ -39,9 +39,11 @@ class TimedElasticBand {
                          double w_max_radps, double dt_min_s, int min_samples);
 
   // Warm start: drops the poses the robot has passed (the nearest of the
-  // first few poses becomes pose 0) and moves pose 0 to `start`. False (band
-  // unchanged) when the robot is farther than max_deviation_m from all of
-  // them, i.e. the band no longer describes the robot's situation.
+  // first few poses becomes pose 0) and idle leading intervals, moves pose
+  // 0 to `start` and shortens the first interval by the part of it the
+  // robot has covered. False (band unchanged) when the robot is farther
+  // than max_deviation_m from all of them, i.e. the band no longer
+  // describes the robot's situation.
   bool PruneToStart(const Pose2& start, int min_samples,
                     double max_deviation_m);
   void SetGoal(const Pose2& goal) { poses_.back() = {goal.x, goal.y, goal.theta}; }
@@ -58,6 +60,11 @@ class TimedElasticBand {
   bool AllFinite() const;
 
  private:
+  // Segment i -> i+1 neither moves nor turns.
+  bool IsIdle(int i) const;
+  // Fraction of segment 0 that pose p has covered, in [0, 0.9].
+  double ProgressAlongFirstSegment(const Pose2& p) const;
+
   std::vector<PoseBlock> poses_;
   std::vector<double> dts_;
 };

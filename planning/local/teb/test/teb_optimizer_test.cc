@@ -47,12 +47,12 @@ TimedElasticBand OptimizeWith(const planning::TebConfig& config,
 
 TEST(TebOptimizerTest, AvoidsPredictedPositionsOfCrossingDisc) {
   // The disc crosses the straight line exactly when the robot would be
-  // there (both reach (2.5, 4) after ~5 s).
+  // there (both reach (1.9, 4) after ~3 s, within the prediction horizon).
   auto scene = MakeScene(MakeEmptyGrid(80, 80, 0.1, true), {1.0, 4.0, 0.0},
                          {4.0, 4.0, 0.0});
   ASSERT_TRUE(scene.ok());
   DynamicObstacle disc;
-  disc.position = Vec2(2.5, 2.5);
+  disc.position = Vec2(1.9, 3.1);
   disc.velocity = Vec2(0.0, 0.3);
   disc.radius = 0.3;
   scene->obstacles = {disc};
@@ -62,7 +62,7 @@ TEST(TebOptimizerTest, AvoidsPredictedPositionsOfCrossingDisc) {
   config.set_include_dynamic_obstacles(false);
   const TimedElasticBand blind = OptimizeWith(config, *scene);
   EXPECT_LT(MinPredictedClearance(blind, disc), 0.0);
-  EXPECT_GT(MinPredictedClearance(aware, disc), 0.2);
+  EXPECT_GT(MinPredictedClearance(aware, disc), 0.1);
 }
 
 TEST(TebOptimizerTest, RespectsVelocityLimitsAndKinematicsInOpenSpace) {

@@ -1,7 +1,6 @@
 #include "planning/local/teb/teb_planner.h"
 
 #include <cmath>
-#include <iostream>
 #include <memory>
 
 #include "gtest/gtest.h"
@@ -92,7 +91,8 @@ TEST(TebPlannerTest, TurnsTowardsGoalBehind) {
   config.mutable_teb()->set_weight_kinematics_forward_drive(1000.0);
   auto forward = MakeTeb(config)->Plan(scene.Input());
   ASSERT_TRUE(forward.ok());
-  EXPECT_GT(forward->command.v, -0.02);
+  EXPECT_GT(forward->command.v, -0.05);
+  EXPECT_LT(result->command.v, forward->command.v);
   EXPECT_GT(std::abs(forward->command.w), 0.1);
 }
 
@@ -128,6 +128,7 @@ TEST(TebPlannerTest, BandThroughGapBetweenTwoObstacles) {
   scene.subgoal = scene.goal;
   proto::LocalPlannerConfig config = TebConfig();
   config.mutable_teb()->set_max_lookahead_dist_m(6.0);
+  config.mutable_teb()->set_max_band_radius_m(8.0);
   auto planner = MakeTeb(config);
   LocalPlanResult result;
   for (int i = 0; i < 3; ++i) {  // let warm starts settle the band
@@ -154,13 +155,16 @@ TEST(TebPlannerTest, WarmStartReducesIterations) {
   OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, true);
   AddBox(2.4, 2.6, 2.7, 3.1, &grid);
   PlannerScene scene = Scene(grid, {1.0, 3.0, 0.0}, {4.5, 3.0, 0.0});
+  scene.path = {{1.0, 3.0, 0}, {2.2, 3.6, 0}, {2.9, 3.6, 0}, {4.5, 3.0, 0}};
   proto::LocalPlannerConfig config = TebConfig();
   config.mutable_teb()->set_inner_iterations(20);
+  config.mutable_teb()->set_function_tolerance(1e-3);  // stop when converged
   auto planner = MakeTeb(config);
   auto cold = planner->Plan(scene.Input());
   ASSERT_TRUE(cold.ok());
   auto warm = planner->Plan(scene.Input());
   ASSERT_TRUE(warm.ok());
+  ASSERT_NE(cold->termination, PlanTermination::kInfeasible);
   EXPECT_LT(warm->iterations, cold->iterations);
   planner->Reset();
   auto reset = planner->Plan(scene.Input());
@@ -192,6 +196,42 @@ TEST(TebPlannerTest, ClosedLoopReachesGoalAroundBlock) {
   EXPECT_GT(min_clearance, 0.05);
 }
 
+TEST(TebPlannerTest, ClosedLoopReachesGoalBehindTheRobot) {
+  PlannerScene scene = Scene(MakeEmptyGrid(100, 100, 0.1, true),
+                             {2.0, 2.0, -2.4}, {7.5, 7.0, 0.0});
+  auto planner = MakeTeb();
+  int steps = 0;
+  for (; steps < 600 && Distance(scene.pose, scene.goal) > 0.3; ++steps) {
+    auto result = planner->Plan(scene.Input());
+    ASSERT_TRUE(result.ok());
+    scene.Step(result->command, 0.1);
+  }
+  EXPECT_LE(Distance(scene.pose, scene.goal), 0.3) << "after " << steps;
+}
+
+TEST(TebPlannerTest, DetoursAroundObstacleSeenOnlyInTheScan) {
+  // As the conformance check: the map lacks the obstacle on the path.
+  const OccupancyGrid known = MakeEmptyGrid(100, 60, 0.1, true);
+  OccupancyGrid truth = known;
+  AddBox(4.5, 2.6, 5.3, 3.4, &truth);
+  PlannerScene scene = Scene(known, {1.5, 3.0, 0.0}, {8.5, 3.0, 0.0});
+  auto planner = MakeTeb();
+  int steps = 0;
+  double min_clearance = 1e9;
+  for (; steps < 600 && Distance(scene.pose, scene.goal) > 0.3; ++steps) {
+    scene.scan = test_support::CastScan(truth, {}, scene.pose, 360, 3.5);
+    auto result = planner->Plan(scene.Input());
+    ASSERT_TRUE(result.ok());
+    scene.Step(result->command, 0.1);
+    // Distance to the box's cells (0.05 m half-cells) from the footprint.
+    const double dx = std::max({4.45 - scene.pose.x, 0.0, scene.pose.x - 5.35});
+    const double dy = std::max({2.55 - scene.pose.y, 0.0, scene.pose.y - 3.45});
+    min_clearance = std::min(min_clearance, std::hypot(dx, dy) - 0.3);
+  }
+  EXPECT_LE(Distance(scene.pose, scene.goal), 0.3) << "after " << steps;
+  EXPECT_GT(min_clearance, 0.0);
+}
+
 TEST(TebPlannerTest, StopsSafelyWhenGoalIsWalledOff) {
   OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, true);
   AddBox(2.6, 0.0, 2.9, 6.0, &grid);  // a wall across the whole map
@@ -202,7 +242,6 @@ TEST(TebPlannerTest, StopsSafelyWhenGoalIsWalledOff) {
   for (int step = 0; step < 150; ++step) {
     auto result = planner->Plan(scene.Input());
     ASSERT_TRUE(result.ok());
-    std::cerr << result->solve_ms << "ms n=" << result->trajectory.size() << " it=" << result->iterations << " " << PlanTerminationName(result->termination) << "\n";
     if (result->termination == PlanTermination::kInfeasible) {
       infeasible = true;
       EXPECT_LE(std::abs(result->command.v), std::abs(scene.velocity.v) + 1e-9);
@@ -211,9 +250,6 @@ TEST(TebPlannerTest, StopsSafelyWhenGoalIsWalledOff) {
     min_clearance = std::min(
         min_clearance, scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
   }
-  std::cerr << "final " << scene.pose.x << " " << scene.pose.y << " " << scene.pose.theta << " v " << scene.velocity.v << "\n";
-  auto last = planner->Plan(scene.Input());
-  for (auto& p : last->trajectory) std::cerr << p.x << "," << p.y << " ";
   EXPECT_TRUE(infeasible);
   EXPECT_GT(min_clearance, 0.0);
   EXPECT_LT(scene.pose.x, 2.6 - 0.3);

@@ -1,0 +1,103 @@
+# learning/: PPO on libtorch, training environments, the trainer binary and
+# the learned planners. Torch is confined to learning/ppo/{policy_network,
+# ppo_agent}.cc (each torch TU costs ~28 s and ~1.2 GB to compile).
+package(default_visibility = ["//visibility:public"])
+
+proto_library(
+    name = "train_spec_proto",
+    srcs = ["train_spec.proto"],
+    deps = ["//proto:experiment_spec_proto"],
+)
+
+cc_proto_library(
+    name = "train_spec_cc_proto",
+    deps = [":train_spec_proto"],
+)
+
+cc_library(
+    name = "trainer",
+    srcs = ["trainer.cc"],
+    hdrs = ["trainer.h"],
+    deps = [
+        ":train_spec_cc_proto",
+        "//core:file_io",
+        "//core:status_macros",
+        "//learning/env:curriculum",
+        "//learning/env:vec_env",
+        "//learning/ppo:ppo_agent",
+        "//proto:experiment_spec_validation",
+        "//proto:text_spec",
+        "//third_party:absl",
+    ],
+)
+
+# bazel run //learning:train -- --spec=FILE --out=DIR [--resume]
+cc_binary(
+    name = "train",
+    srcs = ["train_main.cc"],
+    data = ["//data:arena_eval"],
+    deps = [
+        ":train_spec_cc_proto",
+        ":trainer",
+        "//core:file_io",
+        "//learning/ppo:runtime",
+        "//proto:text_spec",
+        "//third_party:absl_flags",
+        # Planners a DISCRETE_PLANNER (switch) spec may select.
+        "//planning/local/straight_line:straight_line_planner",
+    ],
+)
+
+# bazel run //learning:ppo_benchmark: env steps/s of the whole PPO loop and
+# policy inference time per call.
+cc_binary(
+    name = "ppo_benchmark",
+    srcs = ["ppo_benchmark.cc"],
+    data = ["//data:arena_eval"],
+    deps = [
+        ":train_spec_cc_proto",
+        ":trainer",
+        "//core:file_io",
+        "//learning/env:vec_env",
+        "//learning/ppo:policy_model",
+        "//learning/ppo:ppo_agent",
+        "//learning/ppo:runtime",
+        "//proto:text_spec",
+        "//third_party:absl_flags",
+    ],
+)
+
+cc_test(
+    name = "trainer_test",
+    srcs = ["test/trainer_test.cc"],
+    deps = [
+        ":trainer",
+        "//core:file_io",
+        "//learning/ppo:policy_model",
+        "//learning/ppo:ppo_agent",
+        "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)
+
+# bazel run //learning:evaluate_planner -- --spec=FILE: local planners on the
+# worlds of a spec through the LocalPlanner interface (torch-free).
+cc_binary(
+    name = "evaluate_planner",
+    srcs = ["evaluate_main.cc"],
+    data = [
+        "//data:arena_eval",
+        "//learning/models/drl:drl_policy",
+        "//learning/models/drl:arena_eval.textproto",
+    ],
+    deps = [
+        ":train_spec_cc_proto",
+        "//core:file_io",
+        "//learning/env:vec_env",
+        "//learning/planners/drl:drl_planner",
+        "//planning/local:local_planner_registry",
+        "//planning/local/straight_line:straight_line_planner",
+        "//proto:text_spec",
+        "//third_party:absl_flags",
+    ],
+)

@@ -1,0 +1,342 @@
+#include "learning/env/nav_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "core/status_macros.h"
+#include "learning/env/agent_io.h"
+#include "learning/env/curriculum.h"
+#include "planning/local/local_planner_registry.h"
+#include "sim/episode_layout.h"
+
+namespace aio {
+namespace {
+
+// Salts of the independent random streams drawn from one env's seeds.
+constexpr uint64_t kMapSalt = 0x6d6170;      // "map"
+constexpr uint64_t kEpisodeSalt = 0x657073;  // "eps"
+
+uint64_t EnvSeed(uint64_t seed, int env_index, uint64_t salt) {
+  return MixSeed(MixSeed(seed, static_cast<uint64_t>(env_index) + 1), salt + 1);
+}
+
+}  // namespace
+
+RobotModel RobotFromSpec(const proto::ExperimentSpec& spec) {
+  RobotModel r;
+  r.radius_m = spec.robot().radius_m();
+  r.v_min_mps = spec.robot().v_min_mps();
+  r.v_max_mps = spec.robot().v_max_mps();
+  r.w_max_radps = spec.robot().w_max_radps();
+  r.acc_lin_mps2 = spec.robot().acc_lin_mps2();
+  r.acc_ang_radps2 = spec.robot().acc_ang_radps2();
+  return r;
+}
+
+absl::Status ValidateEnvSpec(const learning::TrainSpec& spec) {
+  if (spec.world().worlds_size() == 0) {
+    return absl::InvalidArgumentError(
+        "world.worlds: at least one world needed");
+  }
+  if (spec.action().control_steps_per_decision() < 1) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "action.control_steps_per_decision = ",
+        spec.action().control_steps_per_decision(), ": must be >= 1"));
+  }
+  if (spec.action().kind() == learning::ActionSpec::DISCRETE_PLANNER &&
+      spec.world().planners_size() < 1) {
+    return absl::InvalidArgumentError(
+        "action.kind DISCRETE_PLANNER: world.planners needs a planner");
+  }
+  if (spec.action().kind() == learning::ActionSpec::KIND_UNSPECIFIED) {
+    return absl::InvalidArgumentError("action.kind must be set");
+  }
+  if (spec.episodes_per_map() < 1 || spec.max_layout_attempts() < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("episodes_per_map = ", spec.episodes_per_map(),
+                     ", max_layout_attempts = ", spec.max_layout_attempts(),
+                     ": both must be >= 1"));
+  }
+  return Curriculum::Validate(spec.curriculum());
+}
+
+NavEnv::NavEnv(const learning::TrainSpec& spec, int env_index, uint64_t salt)
+    : spec_(spec), env_index_(env_index), salt_(salt) {}
+NavEnv::~NavEnv() = default;
+
+absl::StatusOr<std::unique_ptr<NavEnv>> NavEnv::Create(
+    const learning::TrainSpec& spec, int env_index, uint64_t salt) {
+  RETURN_IF_ERROR(ValidateEnvSpec(spec));
+  std::unique_ptr<NavEnv> env(new NavEnv(spec, env_index, salt));
+  RETURN_IF_ERROR(env->Init());
+  return env;
+}
+
+absl::Status NavEnv::Init() {
+  const proto::ExperimentSpec& w = spec_.world();
+  ASSIGN_OR_RETURN(layout_, MakeObservationLayout(spec_.observation(),
+                                                  w.lidar().num_beams()));
+  obs_size_ = layout_.feature_size();
+  for (int s : layout_.scan_sizes()) obs_size_ += s;
+  if (spec_.action().kind() == learning::ActionSpec::CONTINUOUS_TWIST) {
+    action_.set_kind(learning::ActionSpace::GAUSSIAN);
+    action_.set_size(2);
+  } else {
+    action_.set_kind(learning::ActionSpace::CATEGORICAL);
+    action_.set_size(w.planners_size());
+  }
+  robot_ = RobotFromSpec(w);
+  const int stages = std::max(1, spec_.curriculum().stages_size());
+  for (int s = 0; s < stages; ++s) {
+    staged_.push_back(ApplyStage(w, spec_.curriculum(), s));
+  }
+  ASSIGN_OR_RETURN(GlobalPlanScheduler sched,
+                   GlobalPlanScheduler::Create(w.global_planner()));
+  scheduler_.emplace(std::move(sched));
+  ASSIGN_OR_RETURN(Localizer loc, Localizer::Create(w.perception(), 0));
+  localizer_.emplace(std::move(loc));
+  ASSIGN_OR_RETURN(DynamicScan dyn, DynamicScan::Create(w.perception()));
+  dynamic_scan_.emplace(dyn);
+  if (spec_.action().kind() == learning::ActionSpec::DISCRETE_PLANNER) {
+    for (const auto& pc : w.planners()) {
+      ASSIGN_OR_RETURN(std::unique_ptr<LocalPlanner> p,
+                       CreateLocalPlanner(pc, robot_));
+      planners_.push_back(std::move(p));
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::Status NavEnv::BuildMap(int64_t map_index, int stage) {
+  const proto::ExperimentSpec& staged = staged_[stage];
+  const int wi =
+      static_cast<int>((env_index_ + map_index) % staged.worlds_size());
+  const uint64_t seed =
+      MixSeed(EnvSeed(spec_.seed(), env_index_, salt_ ^ kMapSalt),
+              static_cast<uint64_t>(map_index));
+  ASSIGN_OR_RETURN(WorldMap map,
+                   BuildWorldMap(staged.worlds(wi), staged, seed));
+  ASSIGN_OR_RETURN(Costmap costmap,
+                   Costmap::Create(map.grid, staged.perception()));
+  const auto& lidar = staged.lidar();
+  ASSIGN_OR_RETURN(
+      StaticScanRenderer renderer,
+      StaticScanRenderer::Create(
+          map.grid,
+          BeamLayout::FromSpan(lidar.num_beams(), lidar.angle_min_rad(),
+                               lidar.angle_span_rad(), lidar.range_max_m()),
+          staged.perception()));
+  map_.emplace(std::move(map));
+  costmap_.emplace(std::move(costmap));
+  static_renderer_.emplace(std::move(renderer));
+  world_.reset();
+  world_obstacles_ = -1;
+  map_index_ = map_index;
+  map_stage_ = stage;
+  current_ = &staged_[stage];
+  return absl::OkStatus();
+}
+
+absl::Status NavEnv::PlaceEpisode(uint64_t seed) {
+  for (int attempt = 0; attempt < spec_.max_layout_attempts(); ++attempt) {
+    const uint64_t s = MixSeed(seed, static_cast<uint64_t>(attempt));
+    absl::StatusOr<EpisodeLayout> layout =
+        SampleEpisodeLayout(*map_, *current_, s);
+    if (!layout.ok()) continue;
+    const Pose2 goal{layout->goal.x(), layout->goal.y(), 0.0};
+    scheduler_->Reset();
+    scheduler_->Update(0.0, *costmap_, layout->robot_start, goal);
+    if (!scheduler_->has_path()) continue;
+    const int n = static_cast<int>(layout->obstacles.size());
+    if (world_ != nullptr && world_obstacles_ == n) {
+      RETURN_IF_ERROR(world_->Reset(*layout, s));
+    } else {
+      ASSIGN_OR_RETURN(world_,
+                       World::Create(*current_, map_->grid, *layout, s));
+      world_obstacles_ = n;
+    }
+    goal_ = goal;
+    tracker_.emplace(*current_, *layout);
+    return absl::OkStatus();
+  }
+  return absl::FailedPreconditionError(absl::StrCat(
+      "env ", env_index_, ": no layout with a global path in ",
+      spec_.max_layout_attempts(), " attempts on map ", map_->name));
+}
+
+absl::Status NavEnv::Reset(int64_t episode, int stage) {
+  stage = std::clamp(stage, 0, static_cast<int>(staged_.size()) - 1);
+  const uint64_t ep_seed =
+      MixSeed(EnvSeed(spec_.seed(), env_index_, salt_ ^ kEpisodeSalt),
+              static_cast<uint64_t>(episode));
+  int64_t map_index = episode / spec_.episodes_per_map();
+  absl::Status placed;
+  for (int tries = 0; tries < 3; ++tries, map_index += 1000003) {
+    if (!map_ || map_index != map_index_ || stage != map_stage_) {
+      RETURN_IF_ERROR(BuildMap(map_index, stage));
+    }
+    placed = PlaceEpisode(ep_seed);
+    if (placed.ok()) break;
+    map_index_ = -1;  // force a fresh map
+  }
+  RETURN_IF_ERROR(placed);
+  localizer_->Reseed(MixSeed(ep_seed, 0x6c6f63));
+  for (auto& p : planners_) p->Reset();
+  pose_ = localizer_->Localize(world_->robot_pose());
+  subgoal_ = scheduler_->Subgoal(pose_, goal_);
+  last_command_ = Twist();
+  episode_return_ = 0.0;
+  decisions_ = 0;
+  planner_ms_ = 0.0;
+  planner_calls_ = 0;
+  return absl::OkStatus();
+}
+
+void NavEnv::Observe(float* out) const {
+  if (spec_.observation().kind() == learning::ObservationSpec::LOCAL_PLANNER) {
+    LocalObservationInput in;
+    in.scan = &world_->scan();
+    in.pose = pose_;
+    in.subgoal = subgoal_.position();
+    in.goal = goal_.position();
+    in.last_command = last_command_;
+    in.velocity = world_->robot_velocity();
+    BuildLocalObservation(spec_.observation(), layout_, robot_, in, out);
+    return;
+  }
+  Scan static_scan = static_renderer_->Render(pose_);
+  Scan dyn;
+  dynamic_scan_->Compute(world_->scan(), static_scan, &dyn).IgnoreError();
+  SwitchObservationInput in;
+  in.static_scan = &static_scan;
+  in.dynamic_scan = &dyn;
+  in.pose = pose_;
+  in.subgoal = subgoal_.position();
+  in.goal = goal_.position();
+  in.velocity = world_->robot_velocity();
+  BuildSwitchObservation(spec_.observation(), layout_, robot_, in, out);
+}
+
+Twist NavEnv::Command(const float* action) {
+  if (planners_.empty()) return ActionToTwist(action, robot_);
+  const int k = std::clamp(static_cast<int>(action[0]), 0,
+                           static_cast<int>(planners_.size()) - 1);
+  const std::vector<DynamicObstacle> obstacles = world_->obstacles();
+  LocalPlanInput in;
+  in.time_s = world_->time_s();
+  in.pose = pose_;
+  in.velocity = world_->robot_velocity();
+  in.scan = &world_->scan();
+  in.costmap = &*costmap_;
+  in.global_path = &scheduler_->path();
+  in.subgoal = subgoal_;
+  in.goal = goal_;
+  in.obstacles = &obstacles;
+  absl::StatusOr<LocalPlanResult> r = planners_[k]->Plan(in);
+  if (!r.ok()) return Twist();
+  planner_ms_ += r->solve_ms;
+  ++planner_calls_;
+  return r->command;
+}
+
+EnvStepInfo NavEnv::Step(const float* action) {
+  EnvStepInfo info;
+  for (int k = 0; k < spec_.action().control_steps_per_decision(); ++k) {
+    const Twist cmd = Command(action);
+    const Vec2 prev = world_->robot_pose().position();
+    const int prev_collisions = world_->collision_count();
+    world_->Step(cmd);
+    const EpisodeOutcome outcome = tracker_->Update(*world_);
+    info.reward += ControlStepReward(cmd, prev, prev_collisions);
+    last_command_ = cmd;
+    pose_ = localizer_->Localize(world_->robot_pose());
+    scheduler_->Update(world_->time_s(), *costmap_, pose_, goal_);
+    subgoal_ = scheduler_->Subgoal(pose_, goal_);
+    if (!world_->status().ok() && outcome == EpisodeOutcome::kRunning) {
+      info.done = true;  // MuJoCo failure: end the episode as a timeout
+      info.outcome = EpisodeOutcome::kTimeout;
+      break;
+    }
+    if (outcome != EpisodeOutcome::kRunning) {
+      info.done = true;
+      info.outcome = outcome;
+      break;
+    }
+  }
+  ++decisions_;
+  episode_return_ += info.reward;
+  if (info.done) {
+    info.episode_return = episode_return_;
+    info.episode_steps = decisions_;
+    info.collisions = tracker_->collisions();
+    info.time_s = tracker_->time_s();
+    info.path_length_m = tracker_->path_length_m();
+    info.planner_ms = planner_ms_;
+    info.planner_calls = planner_calls_;
+  }
+  return info;
+}
+
+double NavEnv::DistanceToPath(const Vec2& p) const {
+  const Path2& path = scheduler_->path();
+  if (path.empty()) return 0.0;
+  double best = (path[0].position() - p).norm();
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1].position(), b = path[i].position();
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t =
+        len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return best;
+}
+
+// The reward terms of RewardSpec for one control step. The subgoal is the
+// one the agent steered towards (before this step's resampling).
+float NavEnv::ControlStepReward(const Twist& cmd, const Vec2& prev_position,
+                                int prev_collisions) {
+  const learning::RewardSpec& r = spec_.reward();
+  const Vec2 now = world_->robot_pose().position();
+  double reward = r.step_penalty();
+  const double delta = (prev_position - subgoal_.position()).norm() -
+                       (now - subgoal_.position()).norm();
+  reward += delta > 0 ? r.approach_reward_factor() * delta
+                      : -r.approach_penalty_factor() * std::abs(delta);
+  const auto& ranges = world_->scan().ranges;
+  const double min_beam =
+      ranges.empty() ? 1e9 : *std::min_element(ranges.begin(), ranges.end());
+  const bool unsafe = min_beam - robot_.radius_m < r.safe_clearance_m();
+  if (unsafe) reward += r.safe_distance_penalty();
+  if (world_->collision_count() > prev_collisions) reward += r.collision();
+  if (r.plan_distance_reward_factor() != 0 ||
+      r.plan_distance_penalty_factor() != 0 || r.plan_follow_factor() != 0) {
+    const double d_prev = DistanceToPath(prev_position),
+                 d_now = DistanceToPath(now);
+    if (!unsafe) {
+      const double dd = d_prev - d_now;
+      reward += dd > 0 ? r.plan_distance_reward_factor() * dd
+                       : -r.plan_distance_penalty_factor() * std::abs(dd);
+    }
+    if (d_now < r.plan_follow_radius_m())
+      reward += r.plan_follow_factor() * cmd.v;
+  }
+  if (r.abrupt_turn_factor() != 0) {
+    reward -=
+        r.abrupt_turn_factor() * std::pow(std::abs(cmd.w - last_command_.w), 4);
+  }
+  switch (tracker_->outcome()) {
+    case EpisodeOutcome::kSuccess:
+      reward += r.goal_reached();
+      break;
+    case EpisodeOutcome::kTimeout:
+      reward += r.timeout();
+      break;
+    default:
+      break;
+  }
+  return static_cast<float>(reward);
+}
+
+}  // namespace aio

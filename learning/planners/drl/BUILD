@@ -1,0 +1,44 @@
+# The DRL local planner: an exported PPO policy behind aio::LocalPlanner.
+# Torch-free at run time (learning/ppo:policy_model).
+package(default_visibility = ["//visibility:public"])
+
+proto_library(
+    name = "drl_config_proto",
+    srcs = ["drl_config.proto"],
+)
+
+cc_proto_library(
+    name = "drl_config_cc_proto",
+    deps = [":drl_config_proto"],
+)
+
+cc_library(
+    name = "drl_planner",
+    srcs = ["drl_planner.cc"],
+    hdrs = ["drl_planner.h"],
+    # The shipped model, so that `drl {}` works with the default model_path.
+    data = ["//learning/models/drl:drl_policy"],
+    alwayslink = True,
+    deps = [
+        ":drl_config_cc_proto",
+        "//core:file_io",
+        "//learning/env:agent_io",
+        "//learning/ppo:policy_model",
+        "//planning/local:local_planner",
+        "//planning/local:local_planner_registry",
+        "//proto:local_planner_config_cc_proto",
+        "//third_party:absl",
+    ],
+)
+
+cc_test(
+    name = "drl_planner_test",
+    srcs = ["test/drl_planner_test.cc"],
+    deps = [
+        ":drl_planner",
+        "//core:file_io",
+        "//learning/ppo:ppo_state_cc_proto",
+        "//planning/local:local_planner_registry",
+        "//third_party:gtest_main",
+    ],
+)

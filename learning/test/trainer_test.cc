@@ -1,0 +1,120 @@
+// The training loop end to end on a tiny world: outputs, checkpoints,
+// resume, and a mismatched resume.
+#include "learning/trainer.h"
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/file_io.h"
+#include "gtest/gtest.h"
+#include "learning/ppo/policy_model.h"
+#include "learning/ppo/ppo_agent.h"
+#include "proto/text_spec.h"
+
+namespace aio {
+namespace {
+
+constexpr char kSpec[] = R"pb(
+  seed: 5
+  num_envs: 4
+  threads: 2
+  total_env_steps: 100000
+  checkpoint_every_updates: 1
+  eval_every_updates: 2
+  eval_episodes: 2
+  keep_checkpoints: 2
+  ppo { rollout_steps_per_env: 32 minibatch_size: 64 }
+  network {
+    scan_branches {
+      conv { channels: 4 kernel: 8 stride: 4 }
+      output_size: 16
+    }
+    policy_hidden: [ 16 ]
+    value_hidden: [ 16 ]
+  }
+  observation { scan_beams: 90 }
+  world {
+    worlds { outdoor { width_m: 8 height_m: 8 } }
+    episode { min_start_goal_distance_m: 2 collision_ends_episode: true }
+    timing { episode_time_limit_s: 3 }
+    global_planner {
+      astar {}
+      subgoal_lookahead_m: 2.0
+    }
+  }
+)pb";
+
+int CountLines(const std::string& path) {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
+TEST(TrainerTest, TrainsCheckpointsAndResumes) {
+  learning::TrainSpec spec;
+  ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());
+  const std::string out = std::string(std::getenv("TEST_TMPDIR")) + "/run";
+  TrainOptions opt;
+  opt.out_dir = out;
+  opt.max_updates = 3;
+  opt.quiet = true;
+  absl::Status s = Train(spec, opt);
+  ASSERT_TRUE(s.ok()) << s;
+  EXPECT_EQ(CountLines(out + "/metrics.csv"), 1 + 3);
+  EXPECT_EQ(CountLines(out + "/eval.csv"), 1 + 2);  // update 2 and the end
+  EXPECT_TRUE(std::filesystem::exists(out + "/train_spec.textproto"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/checkpoints/ckpt_00000003.ckpt"));
+  EXPECT_FALSE(
+      std::filesystem::exists(out + "/checkpoints/ckpt_00000001.ckpt"));
+  absl::StatusOr<PolicyModel> model = PolicyModel::Load(out + "/policy.pb");
+  ASSERT_TRUE(model.ok()) << model.status();
+  EXPECT_EQ(model->observation_size(), 92);
+  EXPECT_EQ(model->observation_spec().scan_beams(), 90);
+
+  // Resume: continues at update 4, appends to metrics.csv.
+  opt.resume = true;
+  opt.max_updates = 1;
+  s = Train(spec, opt);
+  ASSERT_TRUE(s.ok()) << s;
+  EXPECT_EQ(CountLines(out + "/metrics.csv"), 1 + 4);
+  absl::StatusOr<learning::CheckpointHeader> h =
+      ReadCheckpointHeader(out + "/checkpoints/ckpt_00000004.ckpt");
+  ASSERT_TRUE(h.ok()) << h.status();
+  EXPECT_EQ(h->trainer().updates(), 4);
+  EXPECT_EQ(h->trainer().env_steps(), 4 * 4 * 32);
+  EXPECT_EQ(h->trainer().env_episode_counters_size(), 4);
+
+  // A corrupt newest checkpoint is skipped in favour of the previous one.
+  ASSERT_TRUE(
+      WriteFileAtomic(out + "/checkpoints/ckpt_00000005.ckpt", "junk").ok());
+  opt.max_updates = 1;
+  s = Train(spec, opt);
+  ASSERT_TRUE(s.ok()) << s;
+  h = ReadCheckpointHeader(out + "/checkpoints/ckpt_00000005.ckpt");
+  ASSERT_TRUE(h.ok()) << h.status();
+  EXPECT_EQ(h->trainer().updates(), 5);
+
+  // Resuming with another network is an error naming the difference.
+  learning::TrainSpec other = spec;
+  other.mutable_network()->set_policy_hidden(0, 32);
+  s = Train(other, opt);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_NE(s.message().find("network shape differs"), std::string::npos) << s;
+}
+
+TEST(TrainerTest, RejectsBadSpec) {
+  learning::TrainSpec spec;
+  ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());
+  spec.set_num_envs(0);
+  TrainOptions opt;
+  opt.out_dir = std::string(std::getenv("TEST_TMPDIR")) + "/bad";
+  const absl::Status s = Train(spec, opt);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("num_envs = 0"), std::string::npos) << s;
+}
+
+}  // namespace
+}  // namespace aio

@@ -1,0 +1,410 @@
+#include "learning/trainer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "core/file_io.h"
+#include "core/status_macros.h"
+#include "learning/env/curriculum.h"
+#include "learning/env/vec_env.h"
+#include "learning/ppo/ppo_agent.h"
+#include "proto/experiment_spec_validation.h"
+#include "proto/text_spec.h"
+
+namespace aio {
+namespace {
+
+constexpr uint64_t kEvalSalt = 0xe7a1;
+
+double Now() {
+  return std::chrono::duration<double>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// Outcomes of the most recent finished training episodes.
+struct EpisodeWindow {
+  std::deque<EnvStepInfo> last;
+  void Add(const EnvStepInfo& i) {
+    last.push_back(i);
+    if (last.size() > 100) last.pop_front();
+  }
+  double Rate(EpisodeOutcome o) const {
+    if (last.empty()) return 0.0;
+    int n = 0;
+    for (const auto& i : last) n += i.outcome == o;
+    return static_cast<double>(n) / last.size();
+  }
+  double MeanReturn() const {
+    double s = 0;
+    for (const auto& i : last) s += i.episode_return;
+    return last.empty() ? 0.0 : s / last.size();
+  }
+  double MeanSteps() const {
+    double s = 0;
+    for (const auto& i : last) s += i.episode_steps;
+    return last.empty() ? 0.0 : s / last.size();
+  }
+};
+
+struct EvalResult {
+  double success = 0, collision = 0, timeout = 0, mean_return = 0,
+         mean_steps = 0;
+};
+
+std::string Duration(double s) {
+  if (!(s >= 0) || s > 1e7) return "--";
+  const int t = static_cast<int>(s);
+  return t >= 3600 ? absl::StrFormat("%dh%02dm", t / 3600, t / 60 % 60)
+                   : absl::StrFormat("%dm%02ds", t / 60, t % 60);
+}
+
+class TrainRun {
+ public:
+  TrainRun(const learning::TrainSpec& spec, const TrainOptions& options)
+      : spec_(spec), opt_(options), curriculum_(spec.curriculum()) {}
+
+  absl::Status Run();
+
+ private:
+  absl::Status Setup();
+  absl::Status Resume();
+  absl::Status CollectRollout();
+  absl::Status Checkpoint();
+  absl::StatusOr<EvalResult> Evaluate();
+  void WriteMetrics(const UpdateStats& st);
+  std::string ExportedPolicyBytes() const;
+  void Progress(bool final_line);
+
+  learning::TrainSpec spec_;
+  TrainOptions opt_;
+  Curriculum curriculum_;
+  std::unique_ptr<VecEnv> vec_;
+  std::unique_ptr<PpoAgent> agent_;
+  learning::TrainerState state_;
+  Rollout rollout_;
+  ActOutput act_;
+  EpisodeWindow window_;
+  std::string ckpt_dir_;
+  std::ofstream metrics_, eval_csv_;
+  double start_time_ = 0, wall_offset_ = 0, rollout_s_ = 0, update_s_ = 0;
+  int64_t steps_at_start_ = 0;
+};
+
+absl::Status TrainRun::Setup() {
+  RETURN_IF_ERROR(MakeDirs(opt_.out_dir));
+  ckpt_dir_ = JoinPath(opt_.out_dir, "checkpoints");
+  RETURN_IF_ERROR(MakeDirs(ckpt_dir_));
+  RETURN_IF_ERROR(WriteTextSpecFileAtomic(
+      JoinPath(opt_.out_dir, "train_spec.textproto"), spec_));
+  ASSIGN_OR_RETURN(vec_,
+                   VecEnv::Create(spec_, spec_.num_envs(), spec_.threads()));
+  ASSIGN_OR_RETURN(
+      agent_, PpoAgent::Create(spec_.ppo(), spec_.network(), vec_->layout(),
+                               vec_->action_space(), spec_.seed(),
+                               spec_.update_threads()));
+  state_.set_curriculum_stage(curriculum_.stage());
+  if (opt_.resume) RETURN_IF_ERROR(Resume());
+  vec_->set_episode_counters(
+      std::vector<int64_t>(state_.env_episode_counters().begin(),
+                           state_.env_episode_counters().end()));
+  if (state_.env_episode_counters_size() != vec_->num_envs()) {
+    vec_->set_episode_counters(std::vector<int64_t>(vec_->num_envs(), 0));
+  }
+  RETURN_IF_ERROR(vec_->ResetAll(curriculum_.stage()));
+  const bool fresh = !opt_.resume || state_.updates() == 0;
+  const auto mode = fresh ? std::ios::trunc : std::ios::app;
+  metrics_.open(JoinPath(opt_.out_dir, "metrics.csv"), std::ios::out | mode);
+  eval_csv_.open(JoinPath(opt_.out_dir, "eval.csv"), std::ios::out | mode);
+  if (!metrics_ || !eval_csv_) {
+    return absl::PermissionDeniedError(
+        absl::StrCat(opt_.out_dir, ": cannot write metrics.csv / eval.csv"));
+  }
+  if (fresh) {
+    metrics_ << "update,env_steps,episodes,wall_s,steps_per_s,mean_return,"
+                "success_rate,collision_rate,timeout_rate,mean_episode_steps,"
+                "stage,policy_loss,value_loss,entropy,approx_kl,clip_fraction,"
+                "explained_variance,grad_norm,rollout_s,update_s\n";
+    eval_csv_ << "update,env_steps,stage,episodes,success_rate,collision_rate,"
+                 "timeout_rate,mean_return,mean_episode_steps\n";
+  }
+  rollout_.Resize(spec_.ppo().rollout_steps_per_env(), vec_->num_envs(),
+                  vec_->observation_size(), vec_->action_dim());
+  return absl::OkStatus();
+}
+
+absl::Status TrainRun::Resume() {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(ckpt_dir_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("ckpt_", 0) == 0 && e.path().extension() == ".ckpt") {
+      files.push_back(e.path().string());
+    }
+  }
+  std::sort(files.rbegin(), files.rend());
+  if (files.empty()) {
+    std::fprintf(stderr,
+                 "[train] --resume: no checkpoint in %s, starting fresh\n",
+                 ckpt_dir_.c_str());
+    return absl::OkStatus();
+  }
+  for (const std::string& f : files) {
+    absl::StatusOr<learning::TrainerState> s = agent_->LoadCheckpoint(f);
+    if (s.ok()) {
+      state_ = *s;
+      curriculum_.Restore(state_.curriculum_stage(),
+                          std::vector<int>(state_.curriculum_window().begin(),
+                                           state_.curriculum_window().end()));
+      wall_offset_ = state_.wall_time_s();
+      std::fprintf(stderr,
+                   "[train] resumed from %s (update %lld, %lld steps)\n",
+                   f.c_str(), static_cast<long long>(state_.updates()),
+                   static_cast<long long>(state_.env_steps()));
+      return absl::OkStatus();
+    }
+    if (s.status().code() == absl::StatusCode::kFailedPrecondition) {
+      return s.status();  // another run's checkpoint: never silently skip
+    }
+    std::fprintf(stderr, "[train] skipping unreadable checkpoint: %s\n",
+                 s.status().ToString().c_str());
+  }
+  return absl::DataLossError(
+      absl::StrCat(ckpt_dir_, ": no readable checkpoint"));
+}
+
+absl::Status TrainRun::CollectRollout() {
+  const int n = vec_->num_envs(), d = vec_->observation_size(),
+            a = vec_->action_dim();
+  std::vector<EnvStepInfo> infos;
+  for (int t = 0; t < rollout_.num_steps; ++t) {
+    agent_->Act(vec_->observations(), n, false, true, &act_);
+    const size_t base = static_cast<size_t>(t) * n;
+    std::copy(act_.normalized.begin(), act_.normalized.end(),
+              rollout_.observations.begin() + base * d);
+    std::copy(act_.actions.begin(), act_.actions.end(),
+              rollout_.actions.begin() + base * a);
+    std::copy(act_.log_probs.begin(), act_.log_probs.end(),
+              rollout_.log_probs.begin() + base);
+    std::copy(act_.values.begin(), act_.values.end(),
+              rollout_.values.begin() + base);
+    RETURN_IF_ERROR(vec_->Step(act_.actions, curriculum_.stage(), &infos));
+    for (int e = 0; e < n; ++e) {
+      rollout_.rewards[base + e] = infos[e].reward;
+      rollout_.dones[base + e] = infos[e].done;
+      if (!infos[e].done) continue;
+      window_.Add(infos[e]);
+      state_.set_episodes(state_.episodes() + 1);
+      if (curriculum_.Record(infos[e].outcome == EpisodeOutcome::kSuccess) !=
+          0) {
+        std::fprintf(stderr, "\n[train] curriculum stage -> %d\n",
+                     curriculum_.stage());
+      }
+    }
+  }
+  state_.set_env_steps(state_.env_steps() +
+                       static_cast<int64_t>(rollout_.num_steps) * n);
+  return absl::OkStatus();
+}
+
+absl::StatusOr<EvalResult> TrainRun::Evaluate() {
+  const int n = std::min(spec_.eval_episodes(), spec_.num_envs());
+  ASSIGN_OR_RETURN(std::unique_ptr<VecEnv> ev,
+                   VecEnv::Create(spec_, n, spec_.threads(), kEvalSalt));
+  const int stage = curriculum_.stage();
+  RETURN_IF_ERROR(ev->ResetAll(stage));
+  // Env i runs eval episodes i, i + n, ...; all counted episodes come from
+  // fixed seeds, so evaluations of different models are comparable.
+  std::vector<int> todo(n, 0);
+  for (int k = 0; k < spec_.eval_episodes(); ++k) ++todo[k % n];
+  EvalResult r;
+  int done_total = 0;
+  std::vector<EnvStepInfo> infos;
+  ActOutput out;
+  while (done_total < spec_.eval_episodes()) {
+    agent_->Act(ev->observations(), n, true, false, &out);
+    RETURN_IF_ERROR(ev->Step(out.actions, stage, &infos));
+    for (int e = 0; e < n; ++e) {
+      if (!infos[e].done || todo[e] == 0) continue;
+      --todo[e];
+      ++done_total;
+      r.success += infos[e].outcome == EpisodeOutcome::kSuccess;
+      r.collision += infos[e].outcome == EpisodeOutcome::kCollision;
+      r.timeout += infos[e].outcome == EpisodeOutcome::kTimeout;
+      r.mean_return += infos[e].episode_return;
+      r.mean_steps += infos[e].episode_steps;
+    }
+  }
+  const double k = spec_.eval_episodes();
+  r.success /= k, r.collision /= k, r.timeout /= k, r.mean_return /= k,
+      r.mean_steps /= k;
+  eval_csv_ << absl::StrFormat("%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.1f\n",
+                               state_.updates(), state_.env_steps(), stage,
+                               spec_.eval_episodes(), r.success, r.collision,
+                               r.timeout, r.mean_return, r.mean_steps);
+  eval_csv_.flush();
+  if (stage > state_.best_eval_stage() ||
+      (stage == state_.best_eval_stage() &&
+       r.success > state_.best_eval_success())) {
+    state_.set_best_eval_stage(stage);
+    state_.set_best_eval_success(r.success);
+    RETURN_IF_ERROR(WriteFileAtomic(JoinPath(opt_.out_dir, "best_policy.pb"),
+                                    ExportedPolicyBytes()));
+  }
+  if (!opt_.quiet) {
+    std::fprintf(stderr,
+                 "\n[eval] update %lld stage %d: success %.2f collision %.2f "
+                 "timeout %.2f return %.2f\n",
+                 static_cast<long long>(state_.updates()), stage, r.success,
+                 r.collision, r.timeout, r.mean_return);
+  }
+  return r;
+}
+
+std::string TrainRun::ExportedPolicyBytes() const {
+  learning::ExportedPolicy p = agent_->ExportPolicy();
+  *p.mutable_observation_spec() = spec_.observation();
+  p.set_trained_by(
+      absl::StrFormat("%s: %d env steps, %d updates, stage %d, %.0f s",
+                      spec_.name(), state_.env_steps(), state_.updates(),
+                      curriculum_.stage(), wall_offset_ + Now() - start_time_));
+  return p.SerializeAsString();
+}
+
+absl::Status TrainRun::Checkpoint() {
+  state_.set_curriculum_stage(curriculum_.stage());
+  state_.clear_curriculum_window();
+  for (int w : curriculum_.window()) state_.add_curriculum_window(w);
+  state_.clear_env_episode_counters();
+  for (int64_t c : vec_->episode_counters()) state_.add_env_episode_counters(c);
+  state_.set_wall_time_s(wall_offset_ + Now() - start_time_);
+  const std::string path =
+      JoinPath(ckpt_dir_, absl::StrFormat("ckpt_%08d.ckpt", state_.updates()));
+  RETURN_IF_ERROR(agent_->SaveCheckpoint(path, state_));
+  if (spec_.export_policy()) {
+    RETURN_IF_ERROR(WriteFileAtomic(JoinPath(opt_.out_dir, "policy.pb"),
+                                    ExportedPolicyBytes()));
+  }
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(ckpt_dir_, ec)) {
+    if (e.path().extension() == ".ckpt") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  for (size_t i = 0; i + spec_.keep_checkpoints() < files.size(); ++i) {
+    std::filesystem::remove(files[i], ec);
+  }
+  return absl::OkStatus();
+}
+
+void TrainRun::WriteMetrics(const UpdateStats& st) {
+  const double wall = wall_offset_ + Now() - start_time_;
+  const double sps = (state_.env_steps() - steps_at_start_) /
+                     std::max(1e-9, Now() - start_time_);
+  metrics_ << absl::StrFormat(
+      "%d,%d,%d,%.1f,%.0f,%.4f,%.4f,%.4f,%.4f,%.1f,%d,%.5f,%.5f,%.5f,%.5f,%.4f,"
+      "%.4f,%.4f,%.3f,%.3f\n",
+      state_.updates(), state_.env_steps(), state_.episodes(), wall, sps,
+      window_.MeanReturn(), window_.Rate(EpisodeOutcome::kSuccess),
+      window_.Rate(EpisodeOutcome::kCollision),
+      window_.Rate(EpisodeOutcome::kTimeout), window_.MeanSteps(),
+      curriculum_.stage(), st.policy_loss, st.value_loss, st.entropy,
+      st.approx_kl, st.clip_fraction, st.explained_variance, st.grad_norm,
+      rollout_s_, update_s_);
+  metrics_.flush();
+}
+
+void TrainRun::Progress(bool final_line) {
+  if (opt_.quiet) return;
+  const double elapsed = Now() - start_time_;
+  const double sps =
+      (state_.env_steps() - steps_at_start_) / std::max(1e-9, elapsed);
+  const double remaining =
+      (spec_.total_env_steps() - state_.env_steps()) / std::max(1.0, sps);
+  std::fprintf(stderr,
+               "%s[train] upd %lld | steps %lld/%lld (%.1f%%) | %.0f steps/s | "
+               "ret %.2f | succ %.2f | coll %.2f | stage %d/%d | ETA %s   %s",
+               isatty(2) ? "\r" : "", static_cast<long long>(state_.updates()),
+               static_cast<long long>(state_.env_steps()),
+               static_cast<long long>(spec_.total_env_steps()),
+               100.0 * state_.env_steps() / spec_.total_env_steps(), sps,
+               window_.MeanReturn(), window_.Rate(EpisodeOutcome::kSuccess),
+               window_.Rate(EpisodeOutcome::kCollision), curriculum_.stage(),
+               curriculum_.num_stages() - 1, Duration(remaining).c_str(),
+               isatty(2) && !final_line ? "" : "\n");
+}
+
+absl::Status TrainRun::Run() {
+  RETURN_IF_ERROR(Setup());
+  start_time_ = Now();
+  steps_at_start_ = state_.env_steps();
+  int this_run = 0;
+  while (state_.env_steps() < spec_.total_env_steps() &&
+         (opt_.max_updates == 0 || this_run < opt_.max_updates)) {
+    const double t0 = Now();
+    RETURN_IF_ERROR(CollectRollout());
+    const std::vector<float> last =
+        agent_->Values(vec_->observations(), vec_->num_envs());
+    const double t1 = Now();
+    const UpdateStats st = agent_->Update(rollout_, last);
+    rollout_s_ = t1 - t0, update_s_ = Now() - t1;
+    state_.set_updates(state_.updates() + 1);
+    ++this_run;
+    WriteMetrics(st);
+    Progress(false);
+    if (state_.updates() % spec_.checkpoint_every_updates() == 0)
+      RETURN_IF_ERROR(Checkpoint());
+    if (spec_.eval_every_updates() > 0 &&
+        state_.updates() % spec_.eval_every_updates() == 0) {
+      RETURN_IF_ERROR(Evaluate().status());
+    }
+  }
+  if (spec_.eval_every_updates() > 0) RETURN_IF_ERROR(Evaluate().status());
+  RETURN_IF_ERROR(Checkpoint());
+  Progress(true);
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status ValidateTrainSpec(const learning::TrainSpec& spec) {
+  auto positive = [](absl::string_view field, int64_t v) -> absl::Status {
+    if (v >= 1) return absl::OkStatus();
+    return absl::InvalidArgumentError(
+        absl::StrCat(field, " = ", v, ": must be >= 1"));
+  };
+  RETURN_IF_ERROR(positive("num_envs", spec.num_envs()));
+  RETURN_IF_ERROR(positive("total_env_steps", spec.total_env_steps()));
+  RETURN_IF_ERROR(
+      positive("checkpoint_every_updates", spec.checkpoint_every_updates()));
+  RETURN_IF_ERROR(positive("keep_checkpoints", spec.keep_checkpoints()));
+  RETURN_IF_ERROR(positive("update_threads", spec.update_threads()));
+  if (spec.eval_every_updates() > 0) {
+    RETURN_IF_ERROR(positive("eval_episodes", spec.eval_episodes()));
+  }
+  if (spec.threads() < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("threads = ", spec.threads(), ": must be >= 0"));
+  }
+  return ValidateExperimentSpec(spec.world(), "world");
+}
+
+absl::Status Train(const learning::TrainSpec& spec,
+                   const TrainOptions& options) {
+  RETURN_IF_ERROR(ValidateTrainSpec(spec));
+  if (options.out_dir.empty())
+    return absl::InvalidArgumentError("--out is required");
+  TrainRun run(spec, options);
+  return run.Run();
+}
+
+}  // namespace aio

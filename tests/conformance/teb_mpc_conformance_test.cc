@@ -1,0 +1,12 @@
+// The conformance suite (local_planner_conformance.h) for the Ceres-based
+// planners: TEB (planning/local/teb) and MPC (planning/local/mpc).
+#include "tests/conformance/local_planner_conformance.h"
+
+namespace aio {
+namespace {
+
+AIO_LOCAL_PLANNER_CONFORMANCE(Teb, MakeConformanceCase("teb", "teb {}"));
+
+
+}  // namespace
+}  // namespace aio
