@@ -61,6 +61,7 @@ PLANNERS = [
     "//planning/local/straight_line:straight_line_planner",
     "//planning/local/dwa:dwa_planner",
     "//planning/local/teb:teb_planner",
+    "//planning/local/mpc:mpc_planner",
     "//learning/planners/drl:drl_planner",
 ]
 

@@ -80,6 +80,7 @@ cc_test(
     srcs = ["teb_mpc_conformance_test.cc"],
     deps = [
         ":local_planner_conformance",
+        "//planning/local/mpc:mpc_planner",
         "//planning/local/teb:teb_planner",
         "//third_party:gtest_main",
     ],

@@ -7,6 +7,10 @@ namespace {
 
 AIO_LOCAL_PLANNER_CONFORMANCE(Teb, MakeConformanceCase("teb", "teb {}"));
 
+AIO_LOCAL_PLANNER_CONFORMANCE(
+    Mpc,
+    MakeConformanceCase("mpc_minimum_time", "mpc { objective: MINIMUM_TIME }"),
+    MakeConformanceCase("mpc_quadratic", "mpc { objective: QUADRATIC }"));
 
 }  // namespace
 }  // namespace aio

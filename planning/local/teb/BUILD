@@ -77,6 +77,7 @@ cc_library(
     alwayslink = True,
     deps = [
         ":local_obstacles",
+        ":path_window",
         ":teb_config_cc_proto",
         ":teb_optimizer",
         ":timed_elastic_band",

@@ -38,9 +38,9 @@ void LocalObstacleSet::Build(const LocalPlanInput& input,
     if (!dynamic) Add(p, 0.0);
   }
   origin_ = robot - Vec2::Constant(options.search_radius_m);
-  buckets_per_side_ = std::max(
-      1, static_cast<int>(
-             std::ceil(2.0 * options.search_radius_m / options.bucket_size_m)));
+  buckets_per_side_ =
+      std::max(1, static_cast<int>(std::ceil(2.0 * options.search_radius_m /
+                                             options.bucket_size_m)));
   BuildIndex();
 }
 
@@ -103,7 +103,8 @@ int LocalObstacleSet::Nearest(const Vec2& q, double max_dist_m,
     if (d < best_d) best_d = d, best = i;
   });
   if (surface_dist != nullptr) {
-    *surface_dist = best >= 0 ? best_d : std::numeric_limits<double>::infinity();
+    *surface_dist =
+        best >= 0 ? best_d : std::numeric_limits<double>::infinity();
   }
   return best;
 }

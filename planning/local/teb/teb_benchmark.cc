@@ -23,6 +23,7 @@ void BM_TebClosedLoop(benchmark::State& state) {
   test_support::PlannerBenchmarkOptions options;
   test_support::RunPlannerBenchmark(state, planner.get(), options);
 }
+// Arg: enable_homotopy_class_planning (0 off, 1 on).
 BENCHMARK(BM_TebClosedLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_TebColdStart(benchmark::State& state) {
@@ -52,25 +53,6 @@ void BM_TebLinearSolver(benchmark::State& state) {
   test_support::RunPlannerBenchmark(state, planner.get(), options);
 }
 BENCHMARK(BM_TebLinearSolver)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
-
-void BM_TebDynamicAssociation(benchmark::State& state) {
-  proto::LocalPlannerConfig config;
-  config.mutable_teb()->set_dynamic_obstacle_association_dist_m(
-      0.1 * state.range(0));
-  auto planner = std::move(CreateLocalPlanner(config, RobotModel())).value();
-  test_support::PlannerBenchmarkOptions options;
-  test_support::RunPlannerBenchmark(state, planner.get(), options);
-}
-void BM_TebTrustRadius(benchmark::State& state) {
-  proto::LocalPlannerConfig config;
-  config.mutable_teb()->set_initial_trust_region_radius(0.1 * state.range(0));
-  auto planner = std::move(CreateLocalPlanner(config, RobotModel())).value();
-  test_support::PlannerBenchmarkOptions options;
-  test_support::RunPlannerBenchmark(state, planner.get(), options);
-}
-BENCHMARK(BM_TebTrustRadius)->Arg(1)->Arg(3)->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond);
-
-BENCHMARK(BM_TebDynamicAssociation)->Arg(5)->Arg(10)->Arg(15)->Arg(30)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aio

@@ -115,9 +115,20 @@ void SegmentGradient(const double* g7, double scale, double ddt, int first,
 }  // namespace
 
 StepCost::StepCost(const Limits& lim, const Weights& weights,
-                   double footprint_radius, bool with_next)
-    : lim_(lim), s_(weights), footprint_(footprint_radius),
-      with_next_(with_next) {
+                   double footprint_radius, bool with_next) {
+  Reset(lim, weights, footprint_radius, with_next);
+}
+
+void StepCost::Reset(const Limits& lim, const Weights& weights,
+                     double footprint_radius, bool with_next) {
+  lim_ = lim;
+  s_ = weights;
+  footprint_ = footprint_radius;
+  with_next_ = with_next;
+  has_start_ = has_goal_ = false;
+  segment_obstacles_.clear();
+  pose_obstacles_.clear();
+  vias_.clear();
   if (with_next) {
     *mutable_parameter_block_sizes() = {K, K, K};
   } else {
@@ -126,7 +137,9 @@ StepCost::StepCost(const Limits& lim, const Weights& weights,
   Finalize();
 }
 
-void StepCost::SetStartVelocity(const Twist& v) { has_start_ = true, start_ = v; }
+void StepCost::SetStartVelocity(const Twist& v) {
+  has_start_ = true, start_ = v;
+}
 void StepCost::SetGoalVelocity(const Twist& v) { has_goal_ = true, goal_ = v; }
 void StepCost::AddSegmentObstacle(const DiscObstacle& o) {
   segment_obstacles_.push_back(o);
@@ -172,10 +185,13 @@ void StepCost::SegmentTerms(const double* a, const double* b,
   const double proj = dx * ca + dy * sa;
   const double rho = std::sqrt(dx * dx + dy * dy + 1e-12);
   double slope_v, slope_w;
-  const double pv = PenaltyInterval(sv.v, lim_.v_min, lim_.v_max, lim_.eps, &slope_v);
-  const double pw = PenaltyInterval(sv.w, -lim_.w_max, lim_.w_max, lim_.eps, &slope_w);
-  const double g_nh[7] = {sa + sb, -(ca + cb), -sa * dy - ca * dx,
-                          -(sa + sb), ca + cb, -sb * dy - cb * dx, 0.0};
+  const double pv =
+      PenaltyInterval(sv.v, lim_.v_min, lim_.v_max, lim_.eps, &slope_v);
+  const double pw =
+      PenaltyInterval(sv.w, -lim_.w_max, lim_.w_max, lim_.eps, &slope_w);
+  const double g_nh[7] = {sa + sb,    -(ca + cb), -sa * dy - ca * dx,
+                          -(sa + sb), ca + cb,    -sb * dy - cb * dx,
+                          0.0};
   const double g_fd[7] = {ca, sa, dx * sa - dy * ca, -ca, -sa, 0.0, 0.0};
   const double g_t[7] = {0, 0, 0, 0, 0, 0, 1.0};
   const double g_l[7] = {-dx / rho, -dy / rho, 0, dx / rho, dy / rho, 0, 0};
@@ -195,7 +211,8 @@ void StepCost::SegmentTerms(const double* a, const double* b,
   const int n = s_.length > 0.0 ? 6 : 5;
   for (int k = 0; k < n; ++k) {
     double g[3 * K] = {0};
-    if (rows->jacobians()) SegmentGradient(terms[k].g7, terms[k].scale, ddt, 0, g);
+    if (rows->jacobians())
+      SegmentGradient(terms[k].g7, terms[k].scale, ddt, 0, g);
     rows->Put(terms[k].value, g);
   }
 }
@@ -236,7 +253,8 @@ void StepCost::AccelerationTerms(const double* const* p,
   const double w[2] = {s_.acc_v, s_.acc_w};
   for (int row = 0; row < 2; ++row) {
     double slope;
-    const double pen = PenaltyInterval(acc[row], -lim[row], lim[row], lim_.eps, &slope);
+    const double pen =
+        PenaltyInterval(acc[row], -lim[row], lim[row], lim_.eps, &slope);
     double g[3 * K] = {0};
     if (rows->jacobians() && slope != 0.0) {
       // d acc = k (d v2 - d v1) - acc k / 2 (d dt1 + d dt2)
@@ -265,7 +283,8 @@ void StepCost::BoundaryTerms(const SegmentVelocity& sv, double dt, double ddt,
     const double w[2] = {s_.acc_v, s_.acc_w};
     for (int row = 0; row < 2; ++row) {
       double slope;
-      const double pen = PenaltyInterval(acc[row], -lim[row], lim[row], lim_.eps, &slope);
+      const double pen =
+          PenaltyInterval(acc[row], -lim[row], lim[row], lim_.eps, &slope);
       double g[3 * K] = {0};
       if (rows->jacobians() && slope != 0.0) {
         double g7[7];

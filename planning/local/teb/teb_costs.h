@@ -101,6 +101,10 @@ class StepCost : public ceres::CostFunction {
   // `with_next`: the block has knot c and the acceleration a-b-c.
   StepCost(const Limits& lim, const Weights& weights, double footprint_radius,
            bool with_next);
+  // Back to a freshly constructed state (keeps the buffers' capacity, so
+  // that an optimiser can reuse its cost functions across problems).
+  void Reset(const Limits& lim, const Weights& weights, double footprint_radius,
+             bool with_next);
   void SetStartVelocity(const Twist& v);  // acceleration from v at a
   void SetGoalVelocity(const Twist& v);   // acceleration to v at b
   void AddSegmentObstacle(const DiscObstacle& obstacle);
@@ -112,9 +116,8 @@ class StepCost : public ceres::CostFunction {
 
  private:
   class Rows;
-  void SegmentTerms(const double* a, const double* b,
-                    const SegmentVelocity& sv, double dt, double ddt,
-                    Rows* rows) const;
+  void SegmentTerms(const double* a, const double* b, const SegmentVelocity& sv,
+                    double dt, double ddt, Rows* rows) const;
   void SegmentObstacles(const double* a, const double* b, Rows* rows) const;
   void AccelerationTerms(const double* const* p, const SegmentVelocity& s1,
                          double dt1, double ddt1, Rows* rows) const;

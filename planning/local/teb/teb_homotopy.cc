@@ -21,24 +21,30 @@ double TebPlanner::StaticClearance(const Vec2& p) const {
 }
 
 bool TebPlanner::FindContact(const TimedElasticBand& band, double threshold,
-                             Vec2* where, Vec2* dir) const {
+                             bool dynamic, Vec2* where, Vec2* dir,
+                             double* when) const {
   const double step = 0.5 * robot().radius_m;
   double best = threshold;
   bool found = false;
-  for (int i = 1; i < band.size(); ++i) {
+  double t = 0.0;
+  for (int i = 1; i < band.size(); t += band.dt(i - 1), ++i) {
     const Vec2 a(band.pose(i - 1)[0], band.pose(i - 1)[1]);
     const Vec2 b(band.pose(i)[0], band.pose(i)[1]);
     const double len = (b - a).norm();
     const int samples = 1 + static_cast<int>(len / step);
     for (int k = 1; k <= samples; ++k) {
-      const Vec2 p = a + (static_cast<double>(k) / samples) * (b - a);
-      const double c = StaticClearance(p);
+      const double f = static_cast<double>(k) / samples;
+      const Vec2 p = a + f * (b - a);
+      const double time = t + f * band.dt(i - 1);
+      const double c = dynamic ? Clearance(p, time) : StaticClearance(p);
       if (c >= best) continue;
       best = c;
       found = true;
       *where = p;
-      *dir = len > 1e-6 ? Vec2((b - a) / len)
-                        : Vec2(std::cos(band.pose(i)[2]), std::sin(band.pose(i)[2]));
+      *when = time;
+      *dir = len > 1e-6
+                 ? Vec2((b - a) / len)
+                 : Vec2(std::cos(band.pose(i)[2]), std::sin(band.pose(i)[2]));
     }
     // Blockages: the first one along the band is the one to get around.
     if (found && threshold <= 0.0) return true;
@@ -46,9 +52,20 @@ bool TebPlanner::FindContact(const TimedElasticBand& band, double threshold,
   return found;
 }
 
+double TebPlanner::Clearance(const Vec2& p, double t) const {
+  double c = StaticClearance(p);
+  if (t <= config_.dynamic_obstacle_prediction_horizon_s()) {
+    for (const DynamicObstacle& o : obstacles_.dynamic()) {
+      c = std::min(c, (o.position + t * o.velocity - p).norm() - o.radius -
+                          robot().radius_m);
+    }
+  }
+  return c;
+}
+
 std::vector<std::vector<Vec2>> TebPlanner::AlternativePolylines(
     const LocalPlanInput& input, const BandGoal& goal, const Vec2& where,
-    const Vec2& dir) const {
+    const Vec2& dir, double when) const {
   std::vector<std::vector<Vec2>> out;
   out.push_back(goal.polyline);  // afresh along the global path
   const Vec2 normal(-dir.y(), dir.x());
@@ -56,16 +73,15 @@ std::vector<std::vector<Vec2>> TebPlanner::AlternativePolylines(
       config_.min_obstacle_dist_m() + config_.penalty_epsilon();
   const OccupancyGrid& grid = input.costmap->grid();
   for (double side : {1.0, -1.0}) {
-    for (double s = kSearchStepM; s <= config_.homotopy_obstacle_search_dist_m();
-         s += kSearchStepM) {
+    for (double s = kSearchStepM;
+         s <= config_.homotopy_obstacle_search_dist_m(); s += kSearchStepM) {
       const Vec2 q = where + side * s * normal;
       if (grid.OccupiedAt(q.x(), q.y())) break;  // the side is walled off
-      if (StaticClearance(q) < wanted) continue;
+      if (Clearance(q, when) < wanted) continue;
       out.push_back({q, goal.polyline.back()});
       break;
     }
   }
-  (void)input;
   return out;
 }
 
@@ -78,10 +94,13 @@ TebSolveStats TebPlanner::OptimizeCandidates(const LocalPlanInput& input,
   const bool always = config_.enable_homotopy_class_planning();
   if (!always && !config_.explore_detours_when_blocked()) return stats;
   Vec2 where, dir;
-  const bool blocked = stats.usable && FindContact(band_, 0.0, &where, &dir);
+  double when = 0.0;
+  const bool blocked =
+      stats.usable && FindContact(band_, 0.0, false, &where, &dir, &when);
   if (!blocked && !always && stats.usable) return stats;
   if (!blocked && stats.usable &&
-      !FindContact(band_, config_.inflation_dist_m(), &where, &dir)) {
+      !FindContact(band_, config_.inflation_dist_m(), true, &where, &dir,
+                   &when)) {
     return stats;  // nothing near the band to go around
   }
   if (!stats.usable) {  // seed the detours where the path starts
@@ -96,7 +115,7 @@ TebSolveStats TebPlanner::OptimizeCandidates(const LocalPlanInput& input,
                            : std::numeric_limits<double>::infinity();
   const double current_cost = best.cost;
   std::vector<std::vector<Vec2>> polylines =
-      AlternativePolylines(input, goal, where, dir);
+      AlternativePolylines(input, goal, where, dir, when);
   const size_t budget = static_cast<size_t>(config_.max_number_classes() - 1);
   if (polylines.size() > budget) polylines.resize(budget);
   for (const std::vector<Vec2>& polyline : polylines) {
@@ -105,7 +124,10 @@ TebSolveStats TebPlanner::OptimizeCandidates(const LocalPlanInput& input,
     c.stats = optimizer_.Optimize(problem, &c.band);
     *iterations += c.stats.iterations;
     if (!c.stats.usable) continue;
-    c.blocked = FindContact(c.band, 0.0, &where, &dir);
+    Vec2 unused_where, unused_dir;
+    double unused_when;
+    c.blocked = FindContact(c.band, 0.0, false, &unused_where, &unused_dir,
+                            &unused_when);
     c.cost = optimizer_.Cost(problem, c.band);
     // Unblocked beats blocked; then cost, with hysteresis against the
     // current band so that the choice does not flicker between calls.

@@ -21,6 +21,7 @@ class TebOptimizer::Builder {
   Builder(const planning::TebConfig& config, const RobotModel& robot,
           const TebProblem& problem, double weight_multiplier,
           const TimedElasticBand& band, double* knots,
+          std::vector<std::unique_ptr<StepCost>>* pool,
           ceres::Problem* ceres_problem)
       : c_(config),
         robot_(robot),
@@ -28,6 +29,7 @@ class TebOptimizer::Builder {
         mult_(weight_multiplier),
         band_(band),
         knots_(knots),
+        pool_(pool),
         p_(ceres_problem) {
     lim_.v_min = robot.v_min_mps;
     lim_.v_max = robot.v_max_mps;
@@ -37,9 +39,9 @@ class TebOptimizer::Builder {
     lim_.eps = config.penalty_epsilon();
     lim_.dt_min = config.dt_min_s();
     weights_ = Weights();
-    statics_ = ObstacleWeights(config.weight_obstacle(),
-                               config.inflation_dist_m(),
-                               config.weight_inflation());
+    statics_ =
+        ObstacleWeights(config.weight_obstacle(), config.inflation_dist_m(),
+                        config.weight_inflation());
     dynamics_ = ObstacleWeights(config.weight_dynamic_obstacle(),
                                 config.dynamic_obstacle_inflation_dist_m(),
                                 config.weight_dynamic_obstacle_inflation());
@@ -93,17 +95,21 @@ class TebOptimizer::Builder {
   void AddStep(int i) {
     const int n = band_.size();
     const bool with_next = i + 2 < n;
-    auto cost =
-        std::make_unique<StepCost>(lim_, weights_, robot_.radius_m, with_next);
+    if (static_cast<int>(pool_->size()) <= i) {
+      pool_->push_back(std::make_unique<StepCost>(lim_, weights_,
+                                                  robot_.radius_m, with_next));
+    }
+    StepCost* cost = (*pool_)[i].get();
+    cost->Reset(lim_, weights_, robot_.radius_m, with_next);
     if (i == 0) cost->SetStartVelocity(in_.start_velocity);
     if (i == n - 2 && in_.zero_goal_velocity) cost->SetGoalVelocity(Twist{});
-    AddStaticObstacles(i, cost.get());
-    if (with_next) AddPoseTerms(i + 1, cost.get());
+    AddStaticObstacles(i, cost);
+    if (with_next) AddPoseTerms(i + 1, cost);
     cost->Finalize();
     if (with_next) {
-      p_->AddResidualBlock(cost.release(), nullptr, K(i), K(i + 1), K(i + 2));
+      p_->AddResidualBlock(cost, nullptr, K(i), K(i + 1), K(i + 2));
     } else {
-      p_->AddResidualBlock(cost.release(), nullptr, K(i), K(i + 1));
+      p_->AddResidualBlock(cost, nullptr, K(i), K(i + 1));
     }
   }
 
@@ -181,6 +187,7 @@ class TebOptimizer::Builder {
   double mult_;
   const TimedElasticBand& band_;
   double* knots_;
+  std::vector<std::unique_ptr<StepCost>>* pool_;
   ceres::Problem* p_;
   teb::Limits lim_;
   StepCost::Weights weights_;
@@ -215,6 +222,7 @@ ceres::Problem::Options ProblemOptions() {
   ceres::Problem::Options options;
   // The builder is the only writer; skip Ceres' per-block pointer checks.
   options.disable_all_safety_checks = true;
+  options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   return options;
 }
 
@@ -269,7 +277,7 @@ TebSolveStats TebOptimizer::Optimize(const TebProblem& problem,
                      config_.min_samples(), config_.max_samples());
     ToKnots(*band, &knots);
     ceres::Problem ceres_problem(ProblemOptions());
-    Builder(config_, robot_, problem, mult, *band, knots.data(),
+    Builder(config_, robot_, problem, mult, *band, knots.data(), &pool_,
             &ceres_problem)
         .Build();
     ceres::Solver::Summary summary;
@@ -285,10 +293,10 @@ TebSolveStats TebOptimizer::Optimize(const TebProblem& problem,
     }
     // The next outer iteration starts from the radius this one ended with:
     // fewer rejected first steps than restarting from the default.
-    options.initial_trust_region_radius = std::clamp(
-        summary.iterations.back().trust_region_radius,
-        0.1 * config_.initial_trust_region_radius(),
-        config_.max_trust_region_radius());
+    options.initial_trust_region_radius =
+        std::clamp(summary.iterations.back().trust_region_radius,
+                   0.1 * config_.initial_trust_region_radius(),
+                   config_.max_trust_region_radius());
     mult *= config_.weight_adapt_factor();
   }
   return stats;
@@ -296,13 +304,13 @@ TebSolveStats TebOptimizer::Optimize(const TebProblem& problem,
 
 double TebOptimizer::Cost(const TebProblem& problem,
                           const TimedElasticBand& band) const {
-  const double mult =
-      std::pow(config_.weight_adapt_factor(),
-               std::max(0, config_.outer_iterations() - 1));
+  const double mult = std::pow(config_.weight_adapt_factor(),
+                               std::max(0, config_.outer_iterations() - 1));
   std::vector<double> knots;
   ToKnots(band, &knots);
   ceres::Problem ceres_problem(ProblemOptions());
-  Builder(config_, robot_, problem, mult, band, knots.data(), &ceres_problem)
+  Builder(config_, robot_, problem, mult, band, knots.data(), &pool_,
+          &ceres_problem)
       .Build();
   double cost = 0.0;
   ceres_problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr,

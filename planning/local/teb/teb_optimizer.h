@@ -5,12 +5,14 @@
 // weights. Pose 0 (the robot) is fixed; the last pose's position is fixed
 // (its heading too unless free_goal_heading).
 
+#include <memory>
 #include <vector>
 
 #include "core/geometry.h"
 #include "core/robot_model.h"
 #include "planning/local/teb/local_obstacles.h"
 #include "planning/local/teb/teb_config.pb.h"
+#include "planning/local/teb/teb_costs.h"
 #include "planning/local/teb/timed_elastic_band.h"
 
 namespace aio {
@@ -51,6 +53,9 @@ class TebOptimizer {
 
   planning::TebConfig config_;
   RobotModel robot_;
+  // Cost functions reused from problem to problem (Ceres does not own
+  // them): saves a few hundred allocations per call.
+  mutable std::vector<std::unique_ptr<teb::StepCost>> pool_;
 };
 
 }  // namespace aio

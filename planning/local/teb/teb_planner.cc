@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "planning/local/local_planner_registry.h"
+#include "planning/local/teb/path_window.h"
 
 namespace aio {
 namespace {
@@ -52,79 +53,81 @@ absl::Status ValidateWeights(const TebConfig& c) {
 absl::Status Validate(const TebConfig& c) {
   if (absl::Status s = ValidateWeights(c); !s.ok()) return s;
   const absl::Status checks[] = {
-      Check(c.inner_iterations() >= 1, "inner_iterations", c.inner_iterations(), ">= 1"),
-      Check(c.outer_iterations() >= 1, "outer_iterations", c.outer_iterations(), ">= 1"),
-      Check(c.initial_trust_region_radius() > 0.0, "initial_trust_region_radius", c.initial_trust_region_radius(), "> 0"),
-      Check(c.max_trust_region_radius() >= c.initial_trust_region_radius(), "max_trust_region_radius", c.max_trust_region_radius(), ">= initial_trust_region_radius"),
-      Check(c.function_tolerance() >= 0.0, "function_tolerance", c.function_tolerance(), ">= 0"),
-      Check(c.weight_adapt_factor() >= 1.0, "weight_adapt_factor", c.weight_adapt_factor(), ">= 1"),
+      Check(c.inner_iterations() >= 1, "inner_iterations", c.inner_iterations(),
+            ">= 1"),
+      Check(c.outer_iterations() >= 1, "outer_iterations", c.outer_iterations(),
+            ">= 1"),
+      Check(c.initial_trust_region_radius() > 0.0,
+            "initial_trust_region_radius", c.initial_trust_region_radius(),
+            "> 0"),
+      Check(c.max_trust_region_radius() >= c.initial_trust_region_radius(),
+            "max_trust_region_radius", c.max_trust_region_radius(),
+            ">= initial_trust_region_radius"),
+      Check(c.function_tolerance() >= 0.0, "function_tolerance",
+            c.function_tolerance(), ">= 0"),
+      Check(c.weight_adapt_factor() >= 1.0, "weight_adapt_factor",
+            c.weight_adapt_factor(), ">= 1"),
       Check(c.dt_ref_s() > 0.0, "dt_ref_s", c.dt_ref_s(), "> 0"),
-      Check(c.dt_hysteresis_s() < c.dt_ref_s(), "dt_hysteresis_s", c.dt_hysteresis_s(), "< dt_ref_s"),
+      Check(c.dt_hysteresis_s() < c.dt_ref_s(), "dt_hysteresis_s",
+            c.dt_hysteresis_s(), "< dt_ref_s"),
       Check(c.min_samples() >= 3, "min_samples", c.min_samples(), ">= 3"),
-      Check(c.max_samples() >= c.min_samples(), "max_samples", c.max_samples(), ">= min_samples"),
-      Check(c.dt_min_s() > 0.0 && 4.0 * c.dt_min_s() < c.dt_ref_s() - c.dt_hysteresis_s(), "dt_min_s", c.dt_min_s(), "in (0, (dt_ref_s - dt_hysteresis_s) / 4)"),
-      Check(c.max_lookahead_dist_m() > 0.0, "max_lookahead_dist_m", c.max_lookahead_dist_m(), "> 0"),
-      Check(c.force_reinit_new_goal_dist_m() >= 0.0, "force_reinit_new_goal_dist_m", c.force_reinit_new_goal_dist_m(), ">= 0"),
-      Check(c.force_reinit_new_goal_angular_rad() >= 0.0, "force_reinit_new_goal_angular_rad", c.force_reinit_new_goal_angular_rad(), ">= 0"),
-      Check(c.max_warm_start_deviation_m() >= 0.0, "max_warm_start_deviation_m", c.max_warm_start_deviation_m(), ">= 0"),
-      Check(c.max_band_radius_m() > c.max_lookahead_dist_m(), "max_band_radius_m", c.max_band_radius_m(), "> max_lookahead_dist_m"),
-      Check(c.final_goal_radius_m() >= 0.0, "final_goal_radius_m", c.final_goal_radius_m(), ">= 0"),
-      Check(c.min_obstacle_dist_m() >= 0.0, "min_obstacle_dist_m", c.min_obstacle_dist_m(), ">= 0"),
-      Check(c.inflation_dist_m() >= c.min_obstacle_dist_m(), "inflation_dist_m", c.inflation_dist_m(), ">= min_obstacle_dist_m"),
-      Check(c.dynamic_obstacle_inflation_dist_m() >= c.min_obstacle_dist_m(), "dynamic_obstacle_inflation_dist_m", c.dynamic_obstacle_inflation_dist_m(), ">= min_obstacle_dist_m"),
-      Check(c.obstacle_association_cutoff_factor() >= 1.0, "obstacle_association_cutoff_factor", c.obstacle_association_cutoff_factor(), ">= 1"),
-      Check(c.dynamic_obstacle_prediction_horizon_s() >= 0.0, "dynamic_obstacle_prediction_horizon_s", c.dynamic_obstacle_prediction_horizon_s(), ">= 0"),
-      Check(c.dynamic_obstacle_association_dist_m() >= 0.0, "dynamic_obstacle_association_dist_m", c.dynamic_obstacle_association_dist_m(), ">= 0"),
-      Check(c.obstacle_bucket_size_m() > 0.0, "obstacle_bucket_size_m", c.obstacle_bucket_size_m(), "> 0"),
-      Check(c.feasibility_check_no_poses() >= 0, "feasibility_check_no_poses", c.feasibility_check_no_poses(), ">= 0"),
-      Check(c.control_period_s() > 0.0, "control_period_s", c.control_period_s(), "> 0"),
-      Check(c.max_number_classes() >= 1, "max_number_classes", c.max_number_classes(), ">= 1"),
-      Check(c.homotopy_obstacle_search_dist_m() >= 0.0, "homotopy_obstacle_search_dist_m", c.homotopy_obstacle_search_dist_m(), ">= 0"),
-      Check(c.selection_cost_hysteresis() > 0.0 && c.selection_cost_hysteresis() <= 1.0, "selection_cost_hysteresis", c.selection_cost_hysteresis(), "in (0, 1]"),
+      Check(c.max_samples() >= c.min_samples(), "max_samples", c.max_samples(),
+            ">= min_samples"),
+      Check(c.dt_min_s() > 0.0 &&
+                4.0 * c.dt_min_s() < c.dt_ref_s() - c.dt_hysteresis_s(),
+            "dt_min_s", c.dt_min_s(),
+            "in (0, (dt_ref_s - dt_hysteresis_s) / 4)"),
+      Check(c.max_lookahead_dist_m() > 0.0, "max_lookahead_dist_m",
+            c.max_lookahead_dist_m(), "> 0"),
+      Check(c.force_reinit_new_goal_dist_m() >= 0.0,
+            "force_reinit_new_goal_dist_m", c.force_reinit_new_goal_dist_m(),
+            ">= 0"),
+      Check(c.force_reinit_new_goal_angular_rad() >= 0.0,
+            "force_reinit_new_goal_angular_rad",
+            c.force_reinit_new_goal_angular_rad(), ">= 0"),
+      Check(c.max_warm_start_deviation_m() >= 0.0, "max_warm_start_deviation_m",
+            c.max_warm_start_deviation_m(), ">= 0"),
+      Check(c.max_band_radius_m() > c.max_lookahead_dist_m(),
+            "max_band_radius_m", c.max_band_radius_m(),
+            "> max_lookahead_dist_m"),
+      Check(c.final_goal_radius_m() >= 0.0, "final_goal_radius_m",
+            c.final_goal_radius_m(), ">= 0"),
+      Check(c.min_obstacle_dist_m() >= 0.0, "min_obstacle_dist_m",
+            c.min_obstacle_dist_m(), ">= 0"),
+      Check(c.inflation_dist_m() >= c.min_obstacle_dist_m(), "inflation_dist_m",
+            c.inflation_dist_m(), ">= min_obstacle_dist_m"),
+      Check(c.dynamic_obstacle_inflation_dist_m() >= c.min_obstacle_dist_m(),
+            "dynamic_obstacle_inflation_dist_m",
+            c.dynamic_obstacle_inflation_dist_m(), ">= min_obstacle_dist_m"),
+      Check(c.obstacle_association_cutoff_factor() >= 1.0,
+            "obstacle_association_cutoff_factor",
+            c.obstacle_association_cutoff_factor(), ">= 1"),
+      Check(c.dynamic_obstacle_prediction_horizon_s() >= 0.0,
+            "dynamic_obstacle_prediction_horizon_s",
+            c.dynamic_obstacle_prediction_horizon_s(), ">= 0"),
+      Check(c.dynamic_obstacle_association_dist_m() >= 0.0,
+            "dynamic_obstacle_association_dist_m",
+            c.dynamic_obstacle_association_dist_m(), ">= 0"),
+      Check(c.obstacle_bucket_size_m() > 0.0, "obstacle_bucket_size_m",
+            c.obstacle_bucket_size_m(), "> 0"),
+      Check(c.feasibility_check_no_poses() >= 0, "feasibility_check_no_poses",
+            c.feasibility_check_no_poses(), ">= 0"),
+      Check(c.control_period_s() > 0.0, "control_period_s",
+            c.control_period_s(), "> 0"),
+      Check(c.max_number_classes() >= 1, "max_number_classes",
+            c.max_number_classes(), ">= 1"),
+      Check(c.homotopy_obstacle_search_dist_m() >= 0.0,
+            "homotopy_obstacle_search_dist_m",
+            c.homotopy_obstacle_search_dist_m(), ">= 0"),
+      Check(c.selection_cost_hysteresis() > 0.0 &&
+                c.selection_cost_hysteresis() <= 1.0,
+            "selection_cost_hysteresis", c.selection_cost_hysteresis(),
+            "in (0, 1]"),
   };
   for (const absl::Status& s : checks) {
     if (!s.ok()) return s;
   }
   return absl::OkStatus();
-}
-
-// Nearest point of segment [a, b] to p and its parameter in [0, 1].
-Vec2 ProjectOnSegment(const Vec2& p, const Vec2& a, const Vec2& b, double* t) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  *t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return a + *t * ab;
-}
-
-// Index of the segment of `path` nearest to p, searching from `first`.
-int NearestSegment(const Path2& path, const Vec2& p, int first, Vec2* proj) {
-  int best = first;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (int i = first; i + 1 < static_cast<int>(path.size()); ++i) {
-    double t;
-    const Vec2 q = ProjectOnSegment(p, path[i].position(),
-                                    path[i + 1].position(), &t);
-    const double d = (q - p).squaredNorm();
-    if (d < best_d) best_d = d, best = i, *proj = q;
-  }
-  return best;
-}
-
-// Cuts `polyline` (starting at `start`) at arc length `max_len`.
-void TruncatePolyline(const Vec2& start, double max_len,
-                      std::vector<Vec2>* polyline) {
-  Vec2 prev = start;
-  double s = 0.0;
-  for (size_t i = 0; i < polyline->size(); ++i) {
-    const double len = ((*polyline)[i] - prev).norm();
-    if (s + len > max_len) {
-      (*polyline)[i] = prev + (max_len - s) / len * ((*polyline)[i] - prev);
-      polyline->resize(i + 1);
-      return;
-    }
-    s += len;
-    prev = (*polyline)[i];
-  }
 }
 
 }  // namespace
@@ -133,9 +136,9 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> TebPlanner::Create(
     const proto::LocalPlannerConfig& config, const RobotModel& robot) {
   if (absl::Status s = Validate(config.teb()); !s.ok()) return s;
   if (!(robot.v_max_mps > 0.0) || !(robot.w_max_radps > 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "teb: robot v_max_mps = ", robot.v_max_mps, ", w_max_radps = ",
-        robot.w_max_radps, ": must be > 0"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("teb: robot v_max_mps = ", robot.v_max_mps,
+                     ", w_max_radps = ", robot.w_max_radps, ": must be > 0"));
   }
   return std::unique_ptr<LocalPlanner>(
       new TebPlanner(LocalPlannerLabel(config), robot, config.teb()));
@@ -148,7 +151,8 @@ TebPlanner::TebPlanner(std::string name, const RobotModel& robot,
       optimizer_(config, robot) {
   obstacle_options_.search_radius_m =
       config.max_lookahead_dist_m() + robot.radius_m +
-      config.min_obstacle_dist_m() * config.obstacle_association_cutoff_factor();
+      config.min_obstacle_dist_m() *
+          config.obstacle_association_cutoff_factor();
   obstacle_options_.bucket_size_m = config.obstacle_bucket_size_m();
   obstacle_options_.dynamic_exclusion_margin_m =
       config.include_dynamic_obstacles()
@@ -163,33 +167,11 @@ void TebPlanner::Reset() { band_.Clear(); }
 TebPlanner::BandGoal TebPlanner::ComputeBandGoal(
     const LocalPlanInput& input) const {
   BandGoal goal;
-  const Vec2 robot = input.pose.position();
-  const Path2& path = *input.global_path;
-  if (path.size() >= 2) {
-    Vec2 proj;
-    const int seg = NearestSegment(path, robot, 0, &proj);
-    Vec2 sub_proj;
-    const int sub_seg =
-        NearestSegment(path, input.subgoal.position(), seg, &sub_proj);
-    for (int i = seg + 1; i <= sub_seg; ++i) {
-      goal.polyline.push_back(path[i].position());
-    }
-  }
-  goal.polyline.push_back(input.subgoal.position());
-  TruncatePolyline(robot, config_.max_lookahead_dist_m(), &goal.polyline);
-  const Vec2 end = goal.polyline.back();
-  // End heading: the direction the path arrives with.
-  Vec2 prev = robot;
-  for (int i = static_cast<int>(goal.polyline.size()) - 2; i >= 0; --i) {
-    if ((goal.polyline[i] - end).norm() > 1e-3) {
-      prev = goal.polyline[i];
-      break;
-    }
-  }
-  const Vec2 dir = end - prev;
-  goal.pose = {end.x(), end.y(),
-               dir.norm() > 1e-6 ? std::atan2(dir.y(), dir.x())
-                                 : input.subgoal.theta};
+  const PathWindow window(input.pose, *input.global_path, input.subgoal,
+                          config_.max_lookahead_dist_m());
+  goal.polyline = window.polyline();
+  const Vec2 end = window.end();
+  goal.pose = {end.x(), end.y(), window.EndHeading(input.subgoal.theta)};
   goal.zero_velocity =
       (end - input.goal.position()).norm() <= config_.final_goal_radius_m();
   if (goal.zero_velocity && !config_.free_goal_heading()) {
@@ -197,21 +179,9 @@ TebPlanner::BandGoal TebPlanner::ComputeBandGoal(
   }
   const double sep = config_.global_plan_viapoint_sep_m();
   if (sep > 0.0) {
-    double s = 0.0, next = sep;
-    Vec2 a = robot;
-    for (const Vec2& b : goal.polyline) {
-      const double len = (b - a).norm();
-      while (next < s + len) {
-        goal.via_points.push_back(a + (next - s) / len * (b - a));
-        next += sep;
-      }
-      s += len;
-      a = b;
-    }
     // The band's end is fixed: a via-point right before it adds nothing.
-    while (!goal.via_points.empty() &&
-           (goal.via_points.back() - end).norm() < 0.5 * sep) {
-      goal.via_points.pop_back();
+    for (double s = sep; s < window.length() - 0.5 * sep; s += sep) {
+      goal.via_points.push_back(window.PointAt(s));
     }
   }
   return goal;
@@ -229,14 +199,16 @@ void TebPlanner::PrepareBand(const LocalPlanInput& input,
                              const BandGoal& goal) {
   if (!band_.empty()) {
     const Pose2 back = band_.Back();
-    bool reinit = Distance(back, goal.pose) > config_.force_reinit_new_goal_dist_m();
+    bool reinit =
+        Distance(back, goal.pose) > config_.force_reinit_new_goal_dist_m();
     if (!config_.free_goal_heading() &&
         std::abs(WrapAngle(back.theta - goal.pose.theta)) >
             config_.force_reinit_new_goal_angular_rad()) {
       reinit = true;
     }
     for (int i = 0; i < band_.size() && !reinit; ++i) {
-      reinit = Distance(band_.Pose(i), input.pose) > config_.max_band_radius_m();
+      reinit =
+          Distance(band_.Pose(i), input.pose) > config_.max_band_radius_m();
     }
     if (!reinit && band_.PruneToStart(input.pose, config_.min_samples(),
                                       config_.max_warm_start_deviation_m())) {
@@ -355,7 +327,8 @@ LocalPlanResult TebPlanner::DoPlan(const LocalPlanInput& input) {
   result.command = ClampToLimits(BandCommand(band_), input.velocity, robot(),
                                  config_.control_period_s());
   result.trajectory.reserve(band_.size());
-  for (int i = 0; i < band_.size(); ++i) result.trajectory.push_back(band_.Pose(i));
+  for (int i = 0; i < band_.size(); ++i)
+    result.trajectory.push_back(band_.Pose(i));
   result.termination =
       stats.converged ? PlanTermination::kOk : PlanTermination::kApproximate;
   result.iterations = iterations;

@@ -70,16 +70,21 @@ class TebPlanner : public LocalPlanner {
                                    const BandGoal& goal,
                                    const TebProblem& problem, int* iterations);
   // Initial polylines of the alternatives: along the global path afresh,
-  // and around `where` (on the band, heading `dir`) on either side.
+  // and around `where` (on the band at time `when`, heading `dir`) on
+  // either side.
   std::vector<std::vector<Vec2>> AlternativePolylines(
       const LocalPlanInput& input, const BandGoal& goal, const Vec2& where,
-      const Vec2& dir) const;
+      const Vec2& dir, double when) const;
   // Footprint clearance from static and scan obstacles at p.
   double StaticClearance(const Vec2& p) const;
   // The band sample (beyond pose 0) with the smallest clearance below
-  // `threshold`; with threshold <= 0, the first blockage along the band.
-  bool FindContact(const TimedElasticBand& band, double threshold, Vec2* where,
-                   Vec2* dir) const;
+  // `threshold` from static and scan obstacles (and, with `dynamic`, from
+  // the dynamic ones at the sample's time); with threshold <= 0, the first
+  // blockage along the band.
+  bool FindContact(const TimedElasticBand& band, double threshold, bool dynamic,
+                   Vec2* where, Vec2* dir, double* when) const;
+  // Footprint clearance from static, scan and (at time t) dynamic obstacles.
+  double Clearance(const Vec2& p, double t) const;
   bool Feasible(const TimedElasticBand& band, const Costmap& costmap) const;
   Twist BandCommand(const TimedElasticBand& band) const;
   LocalPlanResult Stop(const LocalPlanInput& input) const;

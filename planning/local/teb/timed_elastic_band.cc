@@ -80,8 +80,8 @@ void TimedElasticBand::InitAlongPolyline(const Pose2& start,
   }
   dts_.resize(poses_.size() - 1);
   for (int i = 0; i + 1 < size(); ++i) {
-    dts_[i] = EstimateDt(poses_[i], poses_[i + 1], v_max_mps, w_max_radps,
-                         dt_min_s);
+    dts_[i] =
+        EstimateDt(poses_[i], poses_[i + 1], v_max_mps, w_max_radps, dt_min_s);
   }
 }
 

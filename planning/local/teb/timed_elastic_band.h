@@ -46,7 +46,9 @@ class TimedElasticBand {
   // describes the robot's situation.
   bool PruneToStart(const Pose2& start, int min_samples,
                     double max_deviation_m);
-  void SetGoal(const Pose2& goal) { poses_.back() = {goal.x, goal.y, goal.theta}; }
+  void SetGoal(const Pose2& goal) {
+    poses_.back() = {goal.x, goal.y, goal.theta};
+  }
 
   // Inserts a pose in the middle of every interval above dt_ref + hyst and
   // merges every interval below dt_ref - hyst with its successor, keeping

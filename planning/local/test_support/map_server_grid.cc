@@ -13,9 +13,9 @@ namespace aio {
 namespace test_support {
 
 absl::StatusOr<OccupancyGrid> LoadPngGrid(const std::string& png_path,
-                                          double resolution_m, double origin_x_m,
-                                          double origin_y_m, bool negate,
-                                          double occupied_thresh) {
+                                          double resolution_m,
+                                          double origin_x_m, double origin_y_m,
+                                          bool negate, double occupied_thresh) {
   if (!(resolution_m > 0.0)) {
     return absl::InvalidArgumentError(absl::StrCat(
         png_path, ": resolution = ", resolution_m, ": must be > 0"));

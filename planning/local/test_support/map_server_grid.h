@@ -21,9 +21,9 @@ absl::StatusOr<OccupancyGrid> LoadMapServerGrid(const std::string& yaml_path);
 
 // Decodes `png_path` as 8-bit grey and thresholds it (no YAML).
 absl::StatusOr<OccupancyGrid> LoadPngGrid(const std::string& png_path,
-                                          double resolution_m, double origin_x_m,
-                                          double origin_y_m, bool negate,
-                                          double occupied_thresh);
+                                          double resolution_m,
+                                          double origin_x_m, double origin_y_m,
+                                          bool negate, double occupied_thresh);
 
 }  // namespace test_support
 }  // namespace aio

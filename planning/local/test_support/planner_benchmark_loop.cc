@@ -69,7 +69,8 @@ void RunPlannerBenchmark(benchmark::State& state, LocalPlanner* planner,
   const double n = std::max<size_t>(1, ms.size());
   state.counters["median_ms"] = Quantile(ms, 0.5);
   state.counters["p90_ms"] = Quantile(ms, 0.9);
-  state.counters["max_ms"] = ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
+  state.counters["max_ms"] =
+      ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end());
   state.counters["cpu_median_ms"] = Quantile(cpu_ms, 0.5);
   state.counters["cpu_p90_ms"] = Quantile(cpu_ms, 0.9);
   state.counters["infeasible"] = infeasible / n;

@@ -58,17 +58,18 @@ double CastDisc(const DynamicObstacle& disc, const Vec2& o, const Vec2& d) {
 }
 
 bool DiscHitsWall(const OccupancyGrid& grid, const Vec2& p, double r) {
-  return grid.OccupiedAt(p.x() - r, p.y()) || grid.OccupiedAt(p.x() + r, p.y()) ||
+  return grid.OccupiedAt(p.x() - r, p.y()) ||
+         grid.OccupiedAt(p.x() + r, p.y()) ||
          grid.OccupiedAt(p.x(), p.y() - r) || grid.OccupiedAt(p.x(), p.y() + r);
 }
 
 OccupancyGrid MakeCorridorGrid() {
   OccupancyGrid grid = MakeEmptyGrid(101, 101, 0.3, /*walls_on_border=*/true);
-  AddBox(0.0, 0.0, 2.1, 14.0, &grid);     // west wall of the corridor
-  AddBox(5.4, 0.0, 8.0, 7.0, &grid);      // east wall, lower part
-  AddBox(5.4, 9.0, 8.0, 14.0, &grid);     // east wall, upper part (a door)
-  AddBox(0.0, 14.0, 12.0, 15.0, &grid);   // north wall
-  AddBox(12.0, 4.0, 14.0, 20.0, &grid);   // a block in the east room
+  AddBox(0.0, 0.0, 2.1, 14.0, &grid);    // west wall of the corridor
+  AddBox(5.4, 0.0, 8.0, 7.0, &grid);     // east wall, lower part
+  AddBox(5.4, 9.0, 8.0, 14.0, &grid);    // east wall, upper part (a door)
+  AddBox(0.0, 14.0, 12.0, 15.0, &grid);  // north wall
+  AddBox(12.0, 4.0, 14.0, 20.0, &grid);  // a block in the east room
   return grid;
 }
 
@@ -118,7 +119,8 @@ Scan CastScan(const OccupancyGrid& grid,
     const double a = pose.theta + scan.angle(i);
     const Vec2 d(std::cos(a), std::sin(a));
     double r = CastGrid(grid, o, d, range_max_m);
-    for (const DynamicObstacle& disc : discs) r = std::min(r, CastDisc(disc, o, d));
+    for (const DynamicObstacle& disc : discs)
+      r = std::min(r, CastDisc(disc, o, d));
     scan.ranges[i] = static_cast<float>(r);
   }
   return scan;
@@ -146,8 +148,8 @@ Path2 StraightPath(const Pose2& from, const Pose2& to, double spacing_m) {
   Path2 path;
   for (int i = 0; i <= n; ++i) {
     const double s = static_cast<double>(i) / n;
-    path.push_back({from.x + s * (to.x - from.x), from.y + s * (to.y - from.y),
-                    heading});
+    path.push_back(
+        {from.x + s * (to.x - from.x), from.y + s * (to.y - from.y), heading});
   }
   return path;
 }
@@ -243,8 +245,8 @@ absl::StatusOr<PlannerScene> MakeBenchmarkScene(
     o.position = start.position() + r * Vec2(std::cos(a), std::sin(a));
     o.radius = 0.2 + 0.1 * unit(rng);
     const double heading = 2.0 * M_PI * unit(rng);
-    o.velocity = options.obstacle_speed_mps *
-                 Vec2(std::cos(heading), std::sin(heading));
+    o.velocity =
+        options.obstacle_speed_mps * Vec2(std::cos(heading), std::sin(heading));
     if (r < options.min_spawn_dist_m ||
         DiscHitsWall(grid, o.position, o.radius)) {
       continue;

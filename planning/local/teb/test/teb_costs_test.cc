@@ -94,12 +94,13 @@ TEST(TebCostsTest, StepJacobianMatchesNumericAtRandomKnots) {
     cost.AddPoseObstacle({Vec2(0.2, 0.1), 0.25, params});
     cost.AddViaPoint(Vec2(0.5, 0.5), 0.7);
     cost.Finalize();
-    const std::vector<double> a = Knot(0.3 * u(rng), 0.3 * u(rng),
-                                       3.0 * u(rng), 0.05 + 0.1 * (u(rng) + 1));
-    const std::vector<double> b = Knot(a[0] + 0.2 * u(rng), a[1] + 0.2 * u(rng),
-                                       a[2] + u(rng), 0.05 + 0.1 * (u(rng) + 1));
-    const std::vector<double> c = Knot(b[0] + 0.2 * u(rng), b[1] + 0.2 * u(rng),
-                                       b[2] + u(rng), 0.3);
+    const std::vector<double> a = Knot(0.3 * u(rng), 0.3 * u(rng), 3.0 * u(rng),
+                                       0.05 + 0.1 * (u(rng) + 1));
+    const std::vector<double> b =
+        Knot(a[0] + 0.2 * u(rng), a[1] + 0.2 * u(rng), a[2] + u(rng),
+             0.05 + 0.1 * (u(rng) + 1));
+    const std::vector<double> c =
+        Knot(b[0] + 0.2 * u(rng), b[1] + 0.2 * u(rng), b[2] + u(rng), 0.3);
     std::vector<const double*> knots = {a.data(), b.data()};
     if (trial % 3 != 0) knots.push_back(c.data());
     EXPECT_TRUE(GradientsMatch(cost, knots)) << "trial " << trial;
@@ -176,7 +177,8 @@ TEST(TebCostsTest, PoseTermsValues) {
   cost.AddViaPoint(Vec2(2.0, 2.0), 1.5);
   cost.Finalize();
   ASSERT_EQ(cost.num_residuals(), 5 + 4);
-  const std::vector<double> a = Knot(1.3, 0.9, 0.3, 0.3), b = Knot(1.4, 0.9, 0.3, 0.3);
+  const std::vector<double> a = Knot(1.3, 0.9, 0.3, 0.3),
+                            b = Knot(1.4, 0.9, 0.3, 0.3);
   const std::vector<double> r = Residuals(cost, {a.data(), b.data()});
   const double d = std::hypot(0.4, 0.4) - 0.1 - 0.3;
   EXPECT_NEAR(r[5], 7.0 * (0.3 + 0.1 - d), 1e-12);

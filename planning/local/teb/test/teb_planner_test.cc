@@ -172,14 +172,18 @@ TEST(TebPlannerTest, WarmStartReducesIterations) {
   EXPECT_EQ(reset->iterations, cold->iterations);
 }
 
-TEST(TebPlannerTest, ClosedLoopReachesGoalAroundBlock) {
+class TebHomotopyTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(TebHomotopyTest, ClosedLoopReachesGoalAroundBlock) {
   OccupancyGrid grid = MakeEmptyGrid(80, 60, 0.1, true);
   AddBox(3.5, 2.2, 4.0, 3.6, &grid);
   PlannerScene scene = Scene(grid, {1.0, 3.0, 0.0}, {7.0, 3.0, 0.0});
   // Global path around the block (as a costmap planner would give).
   scene.path = {{1.0, 3.0, 0}, {3.0, 4.5, 0}, {4.5, 4.5, 0}, {7.0, 3.0, 0}};
   scene.UpdateSubgoal();
-  auto planner = MakeTeb();
+  proto::LocalPlannerConfig config = TebConfig();
+  config.mutable_teb()->set_enable_homotopy_class_planning(GetParam());
+  auto planner = MakeTeb(config);
   double min_clearance = 1e9;
   int steps = 0;
   for (; steps < 400 && Distance(scene.pose, scene.goal) > 0.15; ++steps) {
@@ -189,11 +193,41 @@ TEST(TebPlannerTest, ClosedLoopReachesGoalAroundBlock) {
     EXPECT_GE(result->command.v, -0.15 - 1e-9);
     EXPECT_LE(std::abs(result->command.w), 2.7 + 1e-9);
     scene.Step(result->command, 0.1);
-    min_clearance = std::min(
-        min_clearance, scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
+    min_clearance =
+        std::min(min_clearance,
+                 scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
   }
   EXPECT_LE(Distance(scene.pose, scene.goal), 0.15) << "after " << steps;
   EXPECT_GT(min_clearance, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(HomotopyOffOn, TebHomotopyTest, ::testing::Bool());
+
+TEST(TebPlannerTest, HomotopyOptimisesAlternativesNearObstacles) {
+  OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, true);
+  AddBox(2.4, 2.2, 2.8, 2.6, &grid);  // right of the line, not on it
+  PlannerScene scene = Scene(grid, {1.0, 3.0, 0.0}, {4.5, 3.0, 0.0});
+  proto::LocalPlannerConfig config = TebConfig();
+  config.mutable_teb()->set_explore_detours_when_blocked(false);
+  auto single = MakeTeb(config)->Plan(scene.Input());
+  config.mutable_teb()->set_enable_homotopy_class_planning(true);
+  auto explored = MakeTeb(config)->Plan(scene.Input());
+  ASSERT_TRUE(single.ok() && explored.ok());
+  ASSERT_NE(explored->termination, PlanTermination::kInfeasible);
+  // Up to max_number_classes bands were optimised instead of one.
+  EXPECT_GT(explored->iterations, single->iterations);
+  // The kept band is at least as clear of the box as the single one.
+  auto clearance = [&](const std::vector<Pose2>& t) {
+    double best = 1e9;
+    for (const Pose2& p : t) {
+      const double dx = std::max({2.35 - p.x, 0.0, p.x - 2.85});
+      const double dy = std::max({2.15 - p.y, 0.0, p.y - 2.65});
+      best = std::min(best, std::hypot(dx, dy) - 0.3);
+    }
+    return best;
+  };
+  EXPECT_GE(clearance(explored->trajectory),
+            clearance(single->trajectory) - 0.05);
 }
 
 TEST(TebPlannerTest, ClosedLoopReachesGoalBehindTheRobot) {
@@ -247,8 +281,9 @@ TEST(TebPlannerTest, StopsSafelyWhenGoalIsWalledOff) {
       EXPECT_LE(std::abs(result->command.v), std::abs(scene.velocity.v) + 1e-9);
     }
     scene.Step(result->command, 0.1);
-    min_clearance = std::min(
-        min_clearance, scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
+    min_clearance =
+        std::min(min_clearance,
+                 scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
   }
   EXPECT_TRUE(infeasible);
   EXPECT_GT(min_clearance, 0.0);

@@ -45,9 +45,11 @@ TEST(TimedElasticBandTest, AutoResizeKeepsIntervalsNearReference) {
   EXPECT_NEAR(band.TotalTime(), total, 1e-9);
   // Short intervals merge.
   TimedElasticBand dense;
-  dense.InitAlongPolyline({0, 0, 0}, {{2.0, 0.0}}, 0.0, 0.02, 0.5, 1.0, 0.01, 3);
+  dense.InitAlongPolyline({0, 0, 0}, {{2.0, 0.0}}, 0.0, 0.02, 0.5, 1.0, 0.01,
+                          3);
   dense.AutoResize(0.3, 0.1, 3, 500);
-  for (int i = 0; i + 1 < dense.size(); ++i) EXPECT_GE(dense.dt(i), 0.2 - 1e-12);
+  for (int i = 0; i + 1 < dense.size(); ++i)
+    EXPECT_GE(dense.dt(i), 0.2 - 1e-12);
   EXPECT_NEAR(dense.TotalTime(), 4.0, 1e-9);
 }
 
@@ -62,6 +64,24 @@ TEST(TimedElasticBandTest, PruneDropsPassedPoses) {
   // Far from the band: refused, unchanged.
   EXPECT_FALSE(band.PruneToStart({0.3, 1.5, 0.0}, 3, 0.5));
   EXPECT_EQ(band.size(), n - 3);
+}
+
+TEST(TimedElasticBandTest, PruneShortensTheFirstIntervalAndDropsIdleOnes) {
+  TimedElasticBand band;
+  band.InitAlongPolyline({0, 0, 0}, {{2.0, 0.0}}, 0.0, 0.1, 0.5, 1.0, 0.01, 3);
+  const double dt0 = band.dt(0);
+  // Half-way along the first segment: half of its interval is left.
+  ASSERT_TRUE(band.PruneToStart({0.05, 0.0, 0.0}, 3, 0.5));
+  EXPECT_NEAR(band.dt(0), 0.5 * dt0, 1e-12);
+  // A band that waits before moving: the idle interval goes.
+  TimedElasticBand waiting;
+  waiting.InitAlongPolyline({0, 0, 0}, {{0.0, 0.0}, {1.0, 0.0}}, 0.0, 0.1, 0.5,
+                            1.0, 0.01, 3);
+  waiting.Insert(1, {0.0, 0.0, 0.0}, 0.3);  // pose 1 = pose 0
+  const int n = waiting.size();
+  ASSERT_TRUE(waiting.PruneToStart({0.0, 0.0, 0.0}, 3, 0.5));
+  EXPECT_EQ(waiting.size(), n - 1);
+  EXPECT_GT(std::hypot(waiting.pose(1)[0], waiting.pose(1)[1]), 1e-3);
 }
 
 TEST(TimedElasticBandTest, AverageAngleWrapsAround) {

@@ -1,0 +1,93 @@
+#pragma once
+// MPC: nonlinear model-predictive control of the unicycle, solved with
+// Ceres each call (see mpc_costs.h for the formulation and why single
+// shooting). Each call: gather obstacles (costmap outline and scan points
+// near the robot, dynamic obstacles with constant-velocity prediction),
+// take the global path up to the subgoal as the reference, warm start from
+// the previous solution shifted by the time since it was computed (or from
+// a pure-pursuit rollout), solve for the controls under hard velocity
+// bounds, check the first predicted steps for collisions and command the
+// first control, clamped to the robot's limits.
+//
+// Infeasible (solver failure, non-finite values, or a collision within the
+// first feasibility_check_steps): a decelerating stop command with
+// termination kInfeasible, and the warm start is dropped.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "planning/local/local_planner.h"
+#include "planning/local/mpc/mpc_config.pb.h"
+#include "planning/local/mpc/mpc_costs.h"
+#include "planning/local/teb/local_obstacles.h"
+#include "planning/local/teb/path_window.h"
+#include "proto/local_planner_config.pb.h"
+
+namespace aio {
+
+class MpcPlanner : public LocalPlanner {
+ public:
+  // InvalidArgument naming the field when config.mpc() is out of range.
+  static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
+      const proto::LocalPlannerConfig& config, const RobotModel& robot);
+
+  void Reset() override {
+    controls_.clear();
+    detour_.reset();
+    reference_lead_m_ = 0.0;
+  }
+
+ private:
+  MpcPlanner(std::string name, const RobotModel& robot,
+             const planning::MpcConfig& config);
+
+  LocalPlanResult DoPlan(const LocalPlanInput& input) override;
+
+  struct Solution {
+    std::vector<double> controls;  // 2 per step
+    double cost = 0.0;
+    int iterations = 0;
+    bool failed = false, converged = false;
+  };
+
+  // Initial controls: the previous solution shifted in time, or a
+  // pure-pursuit rollout along the path.
+  std::vector<double> InitialControls(const LocalPlanInput& input,
+                                      const PathWindow& path) const;
+  std::vector<double> PurePursuit(const LocalPlanInput& input,
+                                  const PathWindow& path) const;
+  // Solves from `initial` (clamped into the bounds).
+  Solution Solve(const LocalPlanInput& input, const PathWindow& path,
+                 std::vector<double> initial) const;
+  // The path to follow: the global path, or the detour while one is on.
+  PathWindow Route(const LocalPlanInput& input);
+  // When `best` stalls, solves along detours on either side and keeps the
+  // cheaper (and the detour) in `best`.
+  void BreakSymmetry(const LocalPlanInput& input, const PathWindow& path,
+                     Solution* best);
+  bool Stalled(const LocalPlanInput& input, const PathWindow& path,
+               const Solution& s) const;
+  // A free point beside the path ahead of the robot on `side` (+1 left).
+  bool DetourPoint(const LocalPlanInput& input, const PathWindow& path,
+                   double side, Vec2* q) const;
+  mpc::StateTerms Terms(const LocalPlanInput& input,
+                        const PathWindow& path) const;
+  bool Feasible(const mpc::Rollout& roll, const Costmap& costmap) const;
+  LocalPlanResult Stop(const LocalPlanInput& input) const;
+
+  planning::MpcConfig config_;
+  LocalObstacleSet obstacles_;
+  LocalObstacleSet::Options obstacle_options_;
+  std::vector<double> controls_;  // last solution, 2 per step
+  double controls_time_s_ = 0.0;
+  std::optional<Vec2> detour_;             // waypoint of the detour in use
+  Vec2 detour_direction_ = Vec2::UnitX();  // path direction there
+  Vec2 detour_start_ = Vec2::Zero();       // robot when it was made
+  double reference_lead_m_ = 0.0;  // QUADRATIC reference ahead of the robot
+  double last_call_s_ = -1.0;
+};
+
+}  // namespace aio
