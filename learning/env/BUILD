@@ -45,6 +45,7 @@ cc_library(
         ":curriculum",
         "//core:robot_model",
         "//core:status_macros",
+        "//proto:spec_conversions",
         "//learning:train_spec_cc_proto",
         "//learning/ppo:ppo_state_cc_proto",
         "//perception:costmap",

@@ -8,6 +8,7 @@
 #include "learning/env/agent_io.h"
 #include "learning/env/curriculum.h"
 #include "planning/local/local_planner_registry.h"
+#include "proto/spec_conversions.h"
 #include "sim/episode_layout.h"
 
 namespace aio {
@@ -24,14 +25,7 @@ uint64_t EnvSeed(uint64_t seed, int env_index, uint64_t salt) {
 }  // namespace
 
 RobotModel RobotFromSpec(const proto::ExperimentSpec& spec) {
-  RobotModel r;
-  r.radius_m = spec.robot().radius_m();
-  r.v_min_mps = spec.robot().v_min_mps();
-  r.v_max_mps = spec.robot().v_max_mps();
-  r.w_max_radps = spec.robot().w_max_radps();
-  r.acc_lin_mps2 = spec.robot().acc_lin_mps2();
-  r.acc_ang_radps2 = spec.robot().acc_ang_radps2();
-  return r;
+  return RobotModelFromSpec(spec.robot());
 }
 
 absl::Status ValidateEnvSpec(const learning::TrainSpec& spec) {
