@@ -4,7 +4,8 @@ workspace(name = "aio_nav")
 # Debian 12 provides all libraries; see third_party/ for the wrappers.
 
 # Bazel 4.2.3 loads @rules_cc during C++ toolchain resolution; Debian's
-# bazel-rules-cc is too new for it, so a forwarding stub lives in-tree.
+# bazel-rules-cc is too new for it, so third_party/rules_cc holds a complete
+# defs.bzl that forwards each rule to Bazel's native C++ rules.
 local_repository(
     name = "rules_cc",
     path = "third_party/rules_cc",

@@ -24,3 +24,9 @@ cc_library(
         "//third_party:absl",
     ],
 )
+
+cc_library(
+    name = "config_check",
+    hdrs = ["config_check.h"],
+    deps = ["//third_party:absl"],
+)

@@ -32,6 +32,7 @@ cc_library(
     visibility = ["//visibility:public"],
     alwayslink = True,
     deps = [
+        "//planning/local:config_check",
         ":mpc_config_cc_proto",
         ":mpc_costs",
         "//planning/local:local_planner",

@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "ceres/ceres.h"
+#include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
 
 namespace aio {
@@ -14,9 +15,7 @@ using planning::MpcConfig;
 
 absl::Status Check(bool ok, absl::string_view field, double value,
                    absl::string_view rule) {
-  if (ok) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat("mpc.", field, " = ", value, ": must be ", rule));
+  return CheckConfigField("mpc", ok, field, value, rule);
 }
 
 absl::Status Validate(const MpcConfig& c) {

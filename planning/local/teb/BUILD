@@ -76,6 +76,7 @@ cc_library(
     visibility = ["//visibility:public"],
     alwayslink = True,
     deps = [
+        "//planning/local:config_check",
         ":local_obstacles",
         ":path_window",
         ":teb_config_cc_proto",

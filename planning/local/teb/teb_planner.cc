@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "absl/strings/str_cat.h"
+#include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/local/teb/path_window.h"
 
@@ -18,9 +19,7 @@ constexpr double kCoincidentM = 1e-4;
 
 absl::Status Check(bool ok, absl::string_view field, double value,
                    absl::string_view rule) {
-  if (ok) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrCat("teb.", field, " = ", value, ": must be ", rule));
+  return CheckConfigField("teb", ok, field, value, rule);
 }
 
 absl::Status ValidateWeights(const TebConfig& c) {
