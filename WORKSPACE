@@ -17,7 +17,9 @@ local_repository(
     path = "/usr/share/bazel/rules/java",
 )
 
-# Every test rule depends on @remote_coverage_tools; a no-op stub.
+# Every test rule depends on @remote_coverage_tools, even without coverage.
+# Offline there are no coverage tools: this repository only satisfies the
+# dependency, and `bazel coverage` is not available (use gcov by hand).
 local_repository(
     name = "remote_coverage_tools",
     path = "third_party/remote_coverage_tools",
