@@ -20,6 +20,7 @@ cc_test(
 
 cc_library(
     name = "episode_runner",
+    visibility = ["//tests:__subpackages__"],
     srcs = ["episode_runner.cc"],
     hdrs = ["episode_runner.h"],
     deps = [

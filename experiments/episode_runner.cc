@@ -1,5 +1,6 @@
 #include "experiments/episode_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -45,7 +46,29 @@ void FillTimings(const std::vector<double>& plan_ms,
   row->iteration_ms_p50 = Percentile(iteration_ms, 50);
 }
 
+void AppendTrajectoryLine(const World& w, const Twist& command,
+                          const LocalPlanResult& result,
+                          const std::string& planner, int collisions,
+                          std::string* out) {
+  const Pose2 pose = w.robot_pose();
+  const Twist vel = w.robot_velocity();
+  double min_range = w.scan().range_max_m;
+  for (float r : w.scan().ranges) min_range = std::min<double>(min_range, r);
+  absl::StrAppendFormat(out, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%s,%.4f,%d,%.3f\n",
+                        w.time_s(), pose.x, pose.y, pose.theta, vel.v, vel.w,
+                        command.v, command.w, planner,
+                        PlanTerminationName(result.termination),
+                        result.solve_ms, collisions, min_range);
+}
+
 }  // namespace
+
+const std::string& TrajectoryCsvHeader() {
+  static const std::string kHeader =
+      "time_s,x_m,y_m,yaw_rad,v_mps,w_radps,cmd_v_mps,cmd_w_radps,planner,"
+      "termination,solve_ms,collisions,min_range_m\n";
+  return kHeader;
+}
 
 int NominalAgents(const WorldMap& map, const proto::ExperimentSpec& spec) {
   if (map.scenario.has_value()) {
@@ -63,7 +86,8 @@ int NominalAgents(const WorldMap& map, const proto::ExperimentSpec& spec) {
 
 EpisodeRow RunEpisode(const EpisodeContext& ctx,
                       const proto::LocalPlannerConfig& planner_config,
-                      int episode, uint64_t seed) {
+                      int episode, uint64_t seed,
+                      std::string* trajectory_csv) {
   const proto::ExperimentSpec& spec = *ctx.spec;
   EpisodeRow row;
   row.planner = LocalPlannerLabel(planner_config);
@@ -93,6 +117,7 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   std::vector<double> plan_ms, iteration_ms;
   World& w = **world;
   LocalPlanner& p = **planner;
+  if (trajectory_csv != nullptr) *trajectory_csv = TrajectoryCsvHeader();
   while (!tracker.done()) {
     const auto start = std::chrono::steady_clock::now();
     const NavigationFrame& frame = (*nav)->Update(
@@ -104,6 +129,10 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
     w.Step(result->command);
     if (!w.status().ok()) return ErrorRow(row, w.status());
     tracker.Update(w);
+    if (trajectory_csv != nullptr) {
+      AppendTrajectoryLine(w, result->command, *result, row.planner,
+                           tracker.collisions(), trajectory_csv);
+    }
   }
   row.outcome = EpisodeOutcomeName(tracker.outcome());
   row.collisions = tracker.collisions();

@@ -149,6 +149,8 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
     }
   }
 
+  const std::string trajectory_dir = JoinPath(options.out_dir, "trajectories");
+  if (options.trajectories > 0) RETURN_IF_ERROR(MakeDirs(trajectory_dir));
   std::FILE* partial = std::fopen(partial_path.c_str(), options.resume ? "a" : "w");
   if (partial == nullptr) {
     return absl::PermissionDeniedError(absl::StrCat(partial_path, ": cannot open"));
@@ -174,8 +176,19 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
       const Job& job = jobs[i];
       const PreparedWorld& pw = worlds[job.world];
       EpisodeContext ctx{&spec, &pw.map, pw.costmap.get(), job.world, pw.agents};
+      std::string trajectory;
+      const bool record = job.episode < options.trajectories;
       EpisodeRow row = RunEpisode(ctx, spec.planners(job.planner), job.episode,
-                                  EpisodeSeed(spec.seed(), job.world, job.episode));
+                                  EpisodeSeed(spec.seed(), job.world, job.episode),
+                                  record ? &trajectory : nullptr);
+      if (record) {
+        const std::string path = JoinPath(
+            trajectory_dir, absl::StrFormat("%s_w%d_%s_%d_e%03d.csv", row.planner,
+                                            job.world, row.map, row.agents, job.episode));
+        if (absl::Status s = WriteFileAtomic(path, trajectory); !s.ok()) {
+          row.note = std::string(s.message());
+        }
+      }
       std::lock_guard<std::mutex> lock(mu);
       std::fputs(EpisodeCsvLine(row).c_str(), partial);
       std::fflush(partial);

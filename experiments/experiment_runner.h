@@ -22,6 +22,9 @@ struct RunOptions {
   int shard_index = 0;     // run episodes with index % shard_count == index
   int shard_count = 1;
   bool quiet = false;      // no progress line
+  // Record per-step trajectories of the first N episodes of every
+  // (planner, world) to <out_dir>/trajectories/ (0: none).
+  int trajectories = 0;
   std::string revision;    // recorded in revision.txt
   std::string spec_source = "spec";  // file name used in error messages
 };

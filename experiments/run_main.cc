@@ -25,6 +25,9 @@ ABSL_FLAG(int, threads, 0, "worker threads (0 = all cores)");
 ABSL_FLAG(int, episodes, 0, "episodes per planner and world (0 = spec's)");
 ABSL_FLAG(bool, resume, false,
           "continue an interrupted run: skip episodes in OUT/episodes.partial.csv");
+ABSL_FLAG(int, trajectories, 0,
+          "record per-step trajectories of the first N episodes of every "
+          "planner and world to OUT/trajectories/ (CSV)");
 ABSL_FLAG(std::string, shard, "0/1", "I/N: run only episodes with index % N == I");
 
 namespace {
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
   options.threads = absl::GetFlag(FLAGS_threads);
   options.episodes = absl::GetFlag(FLAGS_episodes);
   options.resume = absl::GetFlag(FLAGS_resume);
+  options.trajectories = absl::GetFlag(FLAGS_trajectories);
   const std::vector<std::string> shard =
       absl::StrSplit(absl::GetFlag(FLAGS_shard), '/');
   if (shard.size() != 2 || !absl::SimpleAtoi(shard[0], &options.shard_index) ||

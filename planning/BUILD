@@ -6,4 +6,5 @@ package(default_visibility = ["//visibility:public"])
 alias(
     name = "planner_benchmark",
     actual = "//planning/benchmark:planner_benchmark",
+    testonly = True,
 )

@@ -4,7 +4,10 @@
 #include <cstdlib>
 #include <string>
 
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
 #include "core/file_io.h"
+#include "experiments/episode_runner.h"
 #include "experiments/experiment_runner.h"
 #include "experiments/results_table.h"
 #include "gmock/gmock.h"
@@ -125,6 +128,42 @@ TEST(ExperimentEndToEndTest, ShardsPartitionTheEpisodes) {
     for (auto& r : ReadRows(o.out_dir)) merged.push_back(r);
   }
   EXPECT_EQ(merged.size(), 12u);
+}
+
+TEST(ExperimentEndToEndTest, RecordsTrajectoriesOfTheFirstEpisodes) {
+  RunOptions o;
+  o.out_dir = OutDir("traj");
+  o.quiet = true;
+  o.episodes = 2;
+  o.trajectories = 1;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), o).ok());
+  const std::vector<EpisodeRow> rows = ReadRows(o.out_dir);
+  ASSERT_EQ(rows.size(), 8u);  // 2 planners x 2 worlds x 2 episodes
+  // Episode 0 of every (planner, world) is recorded, episode 1 is not.
+  const std::string dir = JoinPath(o.out_dir, "trajectories");
+  EXPECT_FALSE(
+      ReadFileToString(JoinPath(dir, "straight_line_w0_eval_outdoor_5_e001.csv"))
+          .ok());
+  auto text =
+      ReadFileToString(JoinPath(dir, "straight_line_w0_eval_outdoor_5_e000.csv"));
+  ASSERT_TRUE(text.ok()) << text.status();
+  const std::vector<std::string> lines =
+      absl::StrSplit(*text, '\n', absl::SkipEmpty());
+  EXPECT_EQ(lines[0] + "\n", TrajectoryCsvHeader());
+  // One line per control step (0.1 s) of the episode, time increasing.
+  const EpisodeRow& row = rows[0];
+  ASSERT_EQ(row.episode, 0);
+  EXPECT_NEAR(static_cast<double>(lines.size() - 1), row.travel_time_s / 0.1, 1.5);
+  const std::vector<std::string> first = absl::StrSplit(lines[1], ',');
+  const std::vector<std::string> last = absl::StrSplit(lines.back(), ',');
+  ASSERT_EQ(first.size(), 13u);
+  EXPECT_EQ(first[8], "straight_line");
+  double t0 = 0, t1 = 0;
+  ASSERT_TRUE(absl::SimpleAtod(first[0], &t0));
+  ASSERT_TRUE(absl::SimpleAtod(last[0], &t1));
+  EXPECT_NEAR(t0, 0.1, 1e-9);
+  EXPECT_NEAR(t1, row.travel_time_s, 0.051);
+  EXPECT_EQ(last[11], std::to_string(row.collisions));
 }
 
 TEST(ExperimentEndToEndTest, BadPlannerConfigIsAnErrorBeforeRunning) {

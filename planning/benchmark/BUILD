@@ -22,6 +22,8 @@ cc_library(
 
 cc_binary(
     name = "planner_benchmark",
+    # The TEB/MPC closed-loop driver lives in the testonly test_support.
+    testonly = True,
     srcs = ["planner_benchmark.cc"],
     data = ["//data:arena_eval"],
     deps = [
@@ -35,6 +37,9 @@ cc_binary(
         "//planning/global:subgoal_sampler",
         "//planning/local:local_planner_registry",
         "//planning/local/dwa:dwa_planner",
+        "//planning/local/mpc:mpc_planner",
+        "//planning/local/teb:teb_planner",
+        "//planning/local/test_support:planner_benchmark_loop",
         "//third_party:benchmark",
     ],
 )

@@ -3,8 +3,10 @@
 // robot_position to its robot_goal:
 //   grid A* and Dijkstra, OMPL RRTConnect, the static scan (360 beams,
 //   3.5 m), the dynamic scan, and DWA (default config) at poses along the
-//   A* path with the scenario's pedestrians in the scan and as obstacles.
-// Targets: DWA <= 0.3 ms, A* <= 1 ms, static scan <= 30 us.
+//   A* path with the scenario's pedestrians in the scan and as obstacles;
+//   TEB and MPC in closed loop with 20 moving discs.
+// Targets: DWA <= 0.3 ms, TEB <= 1 ms, MPC <= 3 ms, A* <= 1 ms, static
+// scan <= 30 us.
 //
 //   bazel run //planning:planner_benchmark
 //
@@ -27,6 +29,7 @@
 #include "planning/global/grid_search_planner.h"
 #include "planning/global/subgoal_sampler.h"
 #include "planning/local/local_planner_registry.h"
+#include "planning/local/test_support/planner_benchmark_loop.h"
 
 namespace aio {
 namespace {
@@ -204,6 +207,36 @@ void BM_Dwa(benchmark::State& state) {
   state.counters["infeasible_share"] = double(infeasible) / calls;
 }
 BENCHMARK(BM_Dwa)->Unit(benchmark::kMicrosecond);
+
+// TEB and MPC (default configs) in closed loop on eval_indoor with 20
+// moving discs of 0.2-0.3 m at 0.3 m/s around the robot (the driver of
+// //planning/local/{teb,mpc}:*_benchmark; counters median_ms, p90_ms,
+// cpu_median_ms, infeasible, progress_m). Targets: TEB <= 1 ms median,
+// MPC <= 3 ms.
+void BM_ModelBasedClosedLoop(benchmark::State& state,
+                             proto::LocalPlannerConfig config) {
+  auto planner = OrDie(CreateLocalPlanner(config, RobotModel()),
+                       LocalPlannerLabel(config).c_str());
+  test_support::RunPlannerBenchmark(state, planner.get(),
+                                    test_support::PlannerBenchmarkOptions());
+}
+
+proto::LocalPlannerConfig TebDefaults() {
+  proto::LocalPlannerConfig c;
+  c.mutable_teb();
+  return c;
+}
+
+proto::LocalPlannerConfig MpcDefaults() {
+  proto::LocalPlannerConfig c;
+  c.mutable_mpc();
+  return c;
+}
+
+BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, teb, TebDefaults())
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, mpc, MpcDefaults())
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace aio

@@ -4,6 +4,7 @@ proto_library(
     name = "mpc_config_proto",
     srcs = ["mpc_config.proto"],
     visibility = ["//visibility:public"],
+    deps = ["//planning/local/common:evasion_config_proto"],
 )
 
 cc_proto_library(
@@ -19,8 +20,8 @@ cc_library(
     deps = [
         ":mpc_config_cc_proto",
         "//core:geometry",
-        "//planning/local/teb:local_obstacles",
-        "//planning/local/teb:path_window",
+        "//planning/local/common:local_obstacles",
+        "//planning/local/common:path_window",
         "//third_party:ceres",
     ],
 )
@@ -37,8 +38,9 @@ cc_library(
         ":mpc_costs",
         "//planning/local:local_planner",
         "//planning/local:local_planner_registry",
-        "//planning/local/teb:local_obstacles",
-        "//planning/local/teb:path_window",
+        "//planning/local/common:evasion",
+        "//planning/local/common:local_obstacles",
+        "//planning/local/common:path_window",
         "//proto:local_planner_config_cc_proto",
         "//third_party:absl",
         "//third_party:ceres",

@@ -23,8 +23,8 @@
 #include "ceres/ceres.h"
 #include "core/geometry.h"
 #include "planning/local/mpc/mpc_config.pb.h"
-#include "planning/local/teb/local_obstacles.h"
-#include "planning/local/teb/path_window.h"
+#include "planning/local/common/local_obstacles.h"
+#include "planning/local/common/path_window.h"
 
 namespace aio {
 namespace mpc {

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "absl/strings/str_cat.h"
 #include "ceres/ceres.h"
+#include "planning/local/common/evasion.h"
 #include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
 
@@ -80,6 +83,9 @@ absl::Status Validate(const MpcConfig& c) {
   };
   for (const absl::Status& s : checks) {
     if (!s.ok()) return s;
+  }
+  if (const std::string e = EvasionConfigError(c.evasion()); !e.empty()) {
+    return absl::InvalidArgumentError("mpc." + e);
   }
   return absl::OkStatus();
 }
@@ -182,14 +188,8 @@ bool MpcPlanner::Feasible(const mpc::Rollout& roll,
   const double dt = config_.step_dt_s();
   auto clearance = [&](const Vec2& p, double t) {
     if (costmap.grid().OccupiedAt(p.x(), p.y())) return -r;  // in a wall
-    double d;
-    obstacles_.Nearest(p, r + 1.0, &d);
-    if (t <= config_.dynamic_obstacle_prediction_horizon_s()) {
-      for (const DynamicObstacle& o : obstacles_.dynamic()) {
-        d = std::min(d, (o.position + t * o.velocity - p).norm() - o.radius);
-      }
-    }
-    return d - r;
+    return obstacles_.Clearance(p, t, r,
+                                config_.dynamic_obstacle_prediction_horizon_s());
   };
   const double c0 = clearance(roll.states[0].position(), 0.0);
   const int n = std::min<int>(config_.feasibility_check_steps(),
@@ -209,7 +209,10 @@ bool MpcPlanner::Feasible(const mpc::Rollout& roll,
 
 LocalPlanResult MpcPlanner::Stop(const LocalPlanInput& input) const {
   LocalPlanResult result;
-  result.command = ClampToLimits(Twist{}, input.velocity, robot(),
+  const std::optional<Evasion> evasion = EvasiveCommand(
+      input.pose, input.velocity, robot(), obstacles_, config_.evasion());
+  result.command = ClampToLimits(evasion ? evasion->command : Twist{},
+                                 input.velocity, robot(),
                                  config_.control_period_s());
   result.trajectory = {input.pose};
   result.termination = PlanTermination::kInfeasible;

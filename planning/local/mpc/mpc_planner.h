@@ -22,8 +22,8 @@
 #include "planning/local/local_planner.h"
 #include "planning/local/mpc/mpc_config.pb.h"
 #include "planning/local/mpc/mpc_costs.h"
-#include "planning/local/teb/local_obstacles.h"
-#include "planning/local/teb/path_window.h"
+#include "planning/local/common/local_obstacles.h"
+#include "planning/local/common/path_window.h"
 #include "proto/local_planner_config.pb.h"
 
 namespace aio {

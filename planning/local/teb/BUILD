@@ -4,34 +4,13 @@ proto_library(
     name = "teb_config_proto",
     srcs = ["teb_config.proto"],
     visibility = ["//visibility:public"],
+    deps = ["//planning/local/common:evasion_config_proto"],
 )
 
 cc_proto_library(
     name = "teb_config_cc_proto",
     visibility = ["//visibility:public"],
     deps = [":teb_config_proto"],
-)
-
-# Obstacle points near the robot (costmap outline + scan) in a bucket index,
-# plus the dynamic obstacles. Shared with the MPC planner.
-cc_library(
-    name = "local_obstacles",
-    srcs = ["local_obstacles.cc"],
-    hdrs = ["local_obstacles.h"],
-    visibility = ["//planning/local:__subpackages__"],
-    deps = [
-        "//core:geometry",
-        "//planning/local:local_planner",
-    ],
-)
-
-# The global path near the robot as a polyline. Shared with the MPC planner.
-cc_library(
-    name = "path_window",
-    srcs = ["path_window.cc"],
-    hdrs = ["path_window.h"],
-    visibility = ["//planning/local:__subpackages__"],
-    deps = ["//core:geometry"],
 )
 
 cc_library(
@@ -56,7 +35,7 @@ cc_library(
     srcs = ["teb_optimizer.cc"],
     hdrs = ["teb_optimizer.h"],
     deps = [
-        ":local_obstacles",
+        "//planning/local/common:local_obstacles",
         ":teb_config_cc_proto",
         ":teb_costs",
         ":timed_elastic_band",
@@ -77,8 +56,9 @@ cc_library(
     alwayslink = True,
     deps = [
         "//planning/local:config_check",
-        ":local_obstacles",
-        ":path_window",
+        "//planning/local/common:evasion",
+        "//planning/local/common:local_obstacles",
+        "//planning/local/common:path_window",
         ":teb_config_cc_proto",
         ":teb_optimizer",
         ":timed_elastic_band",
@@ -94,25 +74,6 @@ cc_library(
     name = "teb",
     visibility = ["//visibility:public"],
     deps = [":teb_planner"],
-)
-
-cc_test(
-    name = "local_obstacles_test",
-    srcs = ["test/local_obstacles_test.cc"],
-    deps = [
-        ":local_obstacles",
-        "//planning/local/test_support:planner_scene",
-        "//third_party:gtest_main",
-    ],
-)
-
-cc_test(
-    name = "path_window_test",
-    srcs = ["test/path_window_test.cc"],
-    deps = [
-        ":path_window",
-        "//third_party:gtest_main",
-    ],
 )
 
 cc_test(

@@ -14,6 +14,19 @@ constexpr double kSearchStepM = 0.1;
 
 }  // namespace
 
+double TebPlanner::ReversingFraction(const TimedElasticBand& band) {
+  double total = 0.0, reversing = 0.0;
+  for (int i = 1; i < band.size(); ++i) {
+    const auto& a = band.pose(i - 1);
+    const auto& b = band.pose(i);
+    const Vec2 d(b[0] - a[0], b[1] - a[1]);
+    const double len = d.norm();
+    total += len;
+    if (d.x() * std::cos(a[2]) + d.y() * std::sin(a[2]) < 0.0) reversing += len;
+  }
+  return total > 1e-9 ? reversing / total : 0.0;
+}
+
 double TebPlanner::StaticClearance(const Vec2& p) const {
   double d;
   obstacles_.Nearest(p, robot().radius_m + 2.0, &d);
@@ -53,14 +66,8 @@ bool TebPlanner::FindContact(const TimedElasticBand& band, double threshold,
 }
 
 double TebPlanner::Clearance(const Vec2& p, double t) const {
-  double c = StaticClearance(p);
-  if (t <= config_.dynamic_obstacle_prediction_horizon_s()) {
-    for (const DynamicObstacle& o : obstacles_.dynamic()) {
-      c = std::min(c, (o.position + t * o.velocity - p).norm() - o.radius -
-                          robot().radius_m);
-    }
-  }
-  return c;
+  return obstacles_.Clearance(p, t, robot().radius_m,
+                              config_.dynamic_obstacle_prediction_horizon_s());
 }
 
 std::vector<std::vector<Vec2>> TebPlanner::AlternativePolylines(
@@ -92,16 +99,23 @@ TebSolveStats TebPlanner::OptimizeCandidates(const LocalPlanInput& input,
   TebSolveStats stats = optimizer_.Optimize(problem, &band_);
   *iterations += stats.iterations;
   const bool always = config_.enable_homotopy_class_planning();
-  if (!always && !config_.explore_detours_when_blocked()) return stats;
+  const bool reversing =
+      stats.usable &&
+      ReversingFraction(band_) > config_.reversing_band_fraction();
+  if (!always && !reversing && !config_.explore_detours_when_blocked()) {
+    return stats;
+  }
   Vec2 where, dir;
   double when = 0.0;
   const bool blocked =
       stats.usable && FindContact(band_, 0.0, false, &where, &dir, &when);
-  if (!blocked && !always && stats.usable) return stats;
+  if (!blocked && !always && !reversing && stats.usable) return stats;
+  bool detours = true;
   if (!blocked && stats.usable &&
       !FindContact(band_, config_.inflation_dist_m(), true, &where, &dir,
                    &when)) {
-    return stats;  // nothing near the band to go around
+    if (!reversing) return stats;  // nothing near the band to go around
+    detours = false;  // only the fresh band along the path
   }
   if (!stats.usable) {  // seed the detours where the path starts
     where = input.pose.position();
@@ -115,7 +129,8 @@ TebSolveStats TebPlanner::OptimizeCandidates(const LocalPlanInput& input,
                            : std::numeric_limits<double>::infinity();
   const double current_cost = best.cost;
   std::vector<std::vector<Vec2>> polylines =
-      AlternativePolylines(input, goal, where, dir, when);
+      detours ? AlternativePolylines(input, goal, where, dir, when)
+              : std::vector<std::vector<Vec2>>{goal.polyline};
   const size_t budget = static_cast<size_t>(config_.max_number_classes() - 1);
   if (polylines.size() > budget) polylines.resize(budget);
   for (const std::vector<Vec2>& polyline : polylines) {

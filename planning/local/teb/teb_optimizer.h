@@ -10,7 +10,7 @@
 
 #include "core/geometry.h"
 #include "core/robot_model.h"
-#include "planning/local/teb/local_obstacles.h"
+#include "planning/local/common/local_obstacles.h"
 #include "planning/local/teb/teb_config.pb.h"
 #include "planning/local/teb/teb_costs.h"
 #include "planning/local/teb/timed_elastic_band.h"

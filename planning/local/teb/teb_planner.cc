@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "absl/strings/str_cat.h"
+#include "planning/local/common/evasion.h"
 #include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
-#include "planning/local/teb/path_window.h"
+#include "planning/local/common/path_window.h"
 
 namespace aio {
 namespace {
@@ -122,9 +124,14 @@ absl::Status Validate(const TebConfig& c) {
                 c.selection_cost_hysteresis() <= 1.0,
             "selection_cost_hysteresis", c.selection_cost_hysteresis(),
             "in (0, 1]"),
+      Check(c.reversing_band_fraction() >= 0.0, "reversing_band_fraction",
+            c.reversing_band_fraction(), ">= 0"),
   };
   for (const absl::Status& s : checks) {
     if (!s.ok()) return s;
+  }
+  if (const std::string e = EvasionConfigError(c.evasion()); !e.empty()) {
+    return absl::InvalidArgumentError("teb." + e);
   }
   return absl::OkStatus();
 }
@@ -227,14 +234,8 @@ bool TebPlanner::Feasible(const TimedElasticBand& band,
   const OccupancyGrid& grid = costmap.grid();
   // Clearance of the footprint at p (negative: overlap) at time t.
   auto clearance = [&](const Vec2& p, double t) {
-    double d;
-    obstacles_.Nearest(p, r + 1.0, &d);
-    if (t <= config_.dynamic_obstacle_prediction_horizon_s()) {
-      for (const DynamicObstacle& o : obstacles_.dynamic()) {
-        d = std::min(d, (o.position + t * o.velocity - p).norm() - o.radius);
-      }
-    }
-    return d - r;
+    return obstacles_.Clearance(p, t, r,
+                                config_.dynamic_obstacle_prediction_horizon_s());
   };
   auto position = [&](int i) { return Vec2(band.pose(i)[0], band.pose(i)[1]); };
   const double c0 = clearance(position(0), 0.0);
@@ -286,7 +287,10 @@ Twist TebPlanner::BandCommand(const TimedElasticBand& band) const {
 
 LocalPlanResult TebPlanner::Stop(const LocalPlanInput& input) const {
   LocalPlanResult result;
-  result.command = ClampToLimits(Twist{}, input.velocity, robot(),
+  const std::optional<Evasion> evasion = EvasiveCommand(
+      input.pose, input.velocity, robot(), obstacles_, config_.evasion());
+  result.command = ClampToLimits(evasion ? evasion->command : Twist{},
+                                 input.velocity, robot(),
                                  config_.control_period_s());
   result.trajectory = {input.pose};
   result.termination = PlanTermination::kInfeasible;

@@ -14,7 +14,9 @@
 // dropped.
 //
 // With enable_homotopy_class_planning, candidate bands are also initialised
-// around the nearest obstacles on either side and the cheapest wins.
+// around the nearest obstacles on either side and the cheapest wins. A
+// warm-started band that mostly reverses (reversing_band_fraction) is also
+// compared with a fresh band along the global path.
 
 #include <memory>
 #include <string>
@@ -22,7 +24,7 @@
 
 #include "absl/status/statusor.h"
 #include "planning/local/local_planner.h"
-#include "planning/local/teb/local_obstacles.h"
+#include "planning/local/common/local_obstacles.h"
 #include "planning/local/teb/teb_config.pb.h"
 #include "planning/local/teb/teb_optimizer.h"
 #include "planning/local/teb/timed_elastic_band.h"
@@ -86,6 +88,8 @@ class TebPlanner : public LocalPlanner {
   // Footprint clearance from static, scan and (at time t) dynamic obstacles.
   double Clearance(const Vec2& p, double t) const;
   bool Feasible(const TimedElasticBand& band, const Costmap& costmap) const;
+  // Fraction of the band's length driven against the pose headings.
+  static double ReversingFraction(const TimedElasticBand& band);
   Twist BandCommand(const TimedElasticBand& band) const;
   LocalPlanResult Stop(const LocalPlanInput& input) const;
 

@@ -257,5 +257,29 @@ absl::StatusOr<PlannerScene> MakeBenchmarkScene(
   return scene;
 }
 
+absl::StatusOr<UnmappedBoxRun> DriveAroundUnmappedBox(LocalPlanner* planner,
+                                                      int max_steps) {
+  const OccupancyGrid known = MakeEmptyGrid(100, 60, 0.1, true);
+  OccupancyGrid truth = known;
+  AddBox(4.5, 2.6, 5.3, 3.4, &truth);
+  ASSIGN_OR_RETURN(PlannerScene scene,
+                   MakeScene(known, {1.5, 3.0, 0.0}, {8.5, 3.0, 0.0}));
+  UnmappedBoxRun run;
+  run.min_clearance_m = 1e9;
+  for (; run.steps < max_steps && Distance(scene.pose, scene.goal) > 0.3;
+       ++run.steps) {
+    scene.scan = CastScan(truth, {}, scene.pose, 360, 3.5);
+    ASSIGN_OR_RETURN(LocalPlanResult result, planner->Plan(scene.Input()));
+    scene.Step(result.command, 0.1);
+    // Distance to the box's cells (0.05 m half-cells) from the footprint.
+    const double dx = std::max({4.45 - scene.pose.x, 0.0, scene.pose.x - 5.35});
+    const double dy = std::max({2.55 - scene.pose.y, 0.0, scene.pose.y - 3.45});
+    run.min_clearance_m = std::min(run.min_clearance_m, std::hypot(dx, dy) - 0.3);
+  }
+  run.goal_distance_m = Distance(scene.pose, scene.goal);
+  run.final_pose = scene.pose;
+  return run;
+}
+
 }  // namespace test_support
 }  // namespace aio

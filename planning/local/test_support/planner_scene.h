@@ -72,6 +72,19 @@ struct PlannerScene {
 absl::StatusOr<PlannerScene> MakeScene(const OccupancyGrid& grid,
                                        const Pose2& pose, const Pose2& goal);
 
+// The "obstacle seen only in the scan" check: a 10 x 6 m room whose map
+// lacks the 0.8 m box sitting across the straight path from (1.5, 3) to
+// (8.5, 3). Drives `planner` in closed loop (0.1 s steps, the scan cast
+// against the true room) until within 0.3 m of the goal or max_steps.
+struct UnmappedBoxRun {
+  double goal_distance_m = 0.0;  // at the end
+  double min_clearance_m = 0.0;  // footprint (r 0.3) to the box, smallest
+  int steps = 0;
+  Pose2 final_pose;
+};
+absl::StatusOr<UnmappedBoxRun> DriveAroundUnmappedBox(LocalPlanner* planner,
+                                                      int max_steps = 600);
+
 struct BenchmarkSceneOptions {
   // ROS map (YAML + PNG); empty = a synthetic 101x101 corridor grid.
   std::string map_yaml = "data/arena_eval/maps/eval_indoor/map.yaml";

@@ -163,27 +163,14 @@ TEST_P(MpcObjectiveTest, AvoidsACrossingDisc) {
 }
 
 TEST_P(MpcObjectiveTest, DetoursAroundObstacleSeenOnlyInTheScan) {
-  // As the conformance check: the map lacks the obstacle on the path, which
-  // sits symmetrically across it.
-  const OccupancyGrid known = MakeEmptyGrid(100, 60, 0.1, true);
-  OccupancyGrid truth = known;
-  AddBox(4.5, 2.6, 5.3, 3.4, &truth);
-  PlannerScene scene = Scene(known, {1.5, 3.0, 0.0}, {8.5, 3.0, 0.0});
+  // The box sits symmetrically across the path.
   auto planner = Planner();
-  int steps = 0;
-  double min_clearance = 1e9;
-  for (; steps < 600 && Distance(scene.pose, scene.goal) > 0.3; ++steps) {
-    scene.scan = test_support::CastScan(truth, {}, scene.pose, 360, 3.5);
-    auto result = planner->Plan(scene.Input());
-    ASSERT_TRUE(result.ok());
-    scene.Step(result->command, 0.1);
-    const double dx = std::max({4.45 - scene.pose.x, 0.0, scene.pose.x - 5.35});
-    const double dy = std::max({2.55 - scene.pose.y, 0.0, scene.pose.y - 3.45});
-    min_clearance = std::min(min_clearance, std::hypot(dx, dy) - 0.3);
-  }
-  EXPECT_LE(Distance(scene.pose, scene.goal), 0.3)
-      << "after " << steps << " at " << scene.pose.x << ", " << scene.pose.y;
-  EXPECT_GT(min_clearance, 0.0);
+  auto run = test_support::DriveAroundUnmappedBox(planner.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_LE(run->goal_distance_m, 0.3)
+      << "after " << run->steps << " at " << run->final_pose.x << ", "
+      << run->final_pose.y;
+  EXPECT_GT(run->min_clearance_m, 0.0);
 }
 
 TEST_P(MpcObjectiveTest, WarmStartReducesIterations) {

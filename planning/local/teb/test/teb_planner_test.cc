@@ -243,27 +243,39 @@ TEST(TebPlannerTest, ClosedLoopReachesGoalBehindTheRobot) {
   EXPECT_LE(Distance(scene.pose, scene.goal), 0.3) << "after " << steps;
 }
 
-TEST(TebPlannerTest, DetoursAroundObstacleSeenOnlyInTheScan) {
-  // As the conformance check: the map lacks the obstacle on the path.
-  const OccupancyGrid known = MakeEmptyGrid(100, 60, 0.1, true);
-  OccupancyGrid truth = known;
-  AddBox(4.5, 2.6, 5.3, 3.4, &truth);
-  PlannerScene scene = Scene(known, {1.5, 3.0, 0.0}, {8.5, 3.0, 0.0});
-  auto planner = MakeTeb();
-  int steps = 0;
-  double min_clearance = 1e9;
-  for (; steps < 600 && Distance(scene.pose, scene.goal) > 0.3; ++steps) {
-    scene.scan = test_support::CastScan(truth, {}, scene.pose, 360, 3.5);
+// Distance driven backwards / total, closed loop until the goal (or 600
+// steps), starting with the goal straight behind the robot.
+double ReversedShareGoalBehind(double reversing_band_fraction) {
+  PlannerScene scene = Scene(MakeEmptyGrid(120, 60, 0.1, true),
+                             {9.0, 3.0, 0.0}, {2.0, 3.0, 0.0});
+  proto::LocalPlannerConfig config = TebConfig();
+  config.mutable_teb()->set_reversing_band_fraction(reversing_band_fraction);
+  auto planner = MakeTeb(config);
+  double forward = 0.0, backward = 0.0;
+  for (int steps = 0; steps < 600 && Distance(scene.pose, scene.goal) > 0.3;
+       ++steps) {
     auto result = planner->Plan(scene.Input());
-    ASSERT_TRUE(result.ok());
+    EXPECT_TRUE(result.ok());
     scene.Step(result->command, 0.1);
-    // Distance to the box's cells (0.05 m half-cells) from the footprint.
-    const double dx = std::max({4.45 - scene.pose.x, 0.0, scene.pose.x - 5.35});
-    const double dy = std::max({2.55 - scene.pose.y, 0.0, scene.pose.y - 3.45});
-    min_clearance = std::min(min_clearance, std::hypot(dx, dy) - 0.3);
+    (result->command.v >= 0 ? forward : backward) +=
+        std::abs(result->command.v) * 0.1;
   }
-  EXPECT_LE(Distance(scene.pose, scene.goal), 0.3) << "after " << steps;
-  EXPECT_GT(min_clearance, 0.0);
+  EXPECT_LE(Distance(scene.pose, scene.goal), 0.3);
+  return backward / std::max(forward + backward, 1e-9);
+}
+
+TEST(TebPlannerTest, TurnsAroundInsteadOfReversingAllTheWay) {
+  // Backwards is allowed (0.15 m/s) but turning and driving forwards
+  // (0.3 m/s) is faster over 7 m.
+  EXPECT_LT(ReversedShareGoalBehind(0.3), 0.2);
+}
+
+TEST(TebPlannerTest, DetoursAroundObstacleSeenOnlyInTheScan) {
+  auto planner = MakeTeb();
+  auto run = test_support::DriveAroundUnmappedBox(planner.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_LE(run->goal_distance_m, 0.3) << "after " << run->steps;
+  EXPECT_GT(run->min_clearance_m, 0.0);
 }
 
 TEST(TebPlannerTest, StopsSafelyWhenGoalIsWalledOff) {

@@ -1,4 +1,4 @@
-#include "planning/local/teb/local_obstacles.h"
+#include "planning/local/common/local_obstacles.h"
 
 #include <cmath>
 

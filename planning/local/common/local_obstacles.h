@@ -41,6 +41,14 @@ class LocalObstacleSet {
   // below max_dist_m; -1 otherwise. `surface_dist` may be null.
   int Nearest(const Vec2& q, double max_dist_m, double* surface_dist) const;
 
+  // Footprint clearance (negative: overlap) of a disc of `footprint_radius_m`
+  // at q: from the static points, and from the dynamic obstacles at their
+  // constant-velocity prediction for time t (seconds from now) while
+  // t <= prediction_horizon_s. Static points farther than
+  // footprint_radius_m + 1 m are not searched (clearance capped there).
+  double Clearance(const Vec2& q, double t, double footprint_radius_m,
+                   double prediction_horizon_s) const;
+
   // The nearest points left and right of the line through q along
   // `heading` (rad) within max_dist_m (surface distance); -1 when none.
   void NearestLeftRight(const Vec2& q, double heading, double max_dist_m,

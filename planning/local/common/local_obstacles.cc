@@ -1,4 +1,4 @@
-#include "planning/local/teb/local_obstacles.h"
+#include "planning/local/common/local_obstacles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -107,6 +107,20 @@ int LocalObstacleSet::Nearest(const Vec2& q, double max_dist_m,
         best >= 0 ? best_d : std::numeric_limits<double>::infinity();
   }
   return best;
+}
+
+double LocalObstacleSet::Clearance(const Vec2& q, double t,
+                                   double footprint_radius_m,
+                                   double prediction_horizon_s) const {
+  const double reach = footprint_radius_m + 1.0;
+  double d = reach;
+  if (Nearest(q, reach, &d) < 0) d = reach;
+  if (t <= prediction_horizon_s) {
+    for (const DynamicObstacle& o : dynamic_) {
+      d = std::min(d, (o.position + t * o.velocity - q).norm() - o.radius);
+    }
+  }
+  return d - footprint_radius_m;
 }
 
 void LocalObstacleSet::NearestLeftRight(const Vec2& q, double heading,

@@ -1,4 +1,4 @@
-#include "planning/local/teb/path_window.h"
+#include "planning/local/common/path_window.h"
 
 #include <cmath>
 

@@ -1,0 +1,76 @@
+# Pieces shared by the model-based local planners (TEB, MPC): the obstacle
+# set they keep their distance from, the global path near the robot, and
+# the evasive fallback.
+package(default_visibility = ["//planning/local:__subpackages__"])
+
+cc_library(
+    name = "local_obstacles",
+    srcs = ["local_obstacles.cc"],
+    hdrs = ["local_obstacles.h"],
+    deps = [
+        "//core:geometry",
+        "//planning/local:local_planner",
+    ],
+)
+
+cc_library(
+    name = "path_window",
+    srcs = ["path_window.cc"],
+    hdrs = ["path_window.h"],
+    deps = ["//core:geometry"],
+)
+
+proto_library(
+    name = "evasion_config_proto",
+    srcs = ["evasion_config.proto"],
+    visibility = ["//visibility:public"],
+)
+
+cc_proto_library(
+    name = "evasion_config_cc_proto",
+    visibility = ["//visibility:public"],
+    deps = [":evasion_config_proto"],
+)
+
+cc_library(
+    name = "evasion",
+    srcs = ["evasion.cc"],
+    hdrs = ["evasion.h"],
+    deps = [
+        ":evasion_config_cc_proto",
+        ":local_obstacles",
+        "//core:geometry",
+        "//core:robot_model",
+        "//third_party:absl",
+    ],
+)
+
+cc_test(
+    name = "local_obstacles_test",
+    srcs = ["test/local_obstacles_test.cc"],
+    deps = [
+        ":local_obstacles",
+        "//planning/local/test_support:planner_scene",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "path_window_test",
+    srcs = ["test/path_window_test.cc"],
+    deps = [
+        ":path_window",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "evasion_test",
+    srcs = ["test/evasion_test.cc"],
+    deps = [
+        ":evasion",
+        ":local_obstacles",
+        "//planning/local/test_support:planner_scene",
+        "//third_party:gtest_main",
+    ],
+)
