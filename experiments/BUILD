@@ -64,6 +64,8 @@ PLANNERS = [
     "//planning/local/teb:teb_planner",
     "//planning/local/mpc:mpc_planner",
     "//learning/planners/drl:drl_planner",
+    "//learning/planners/rlca:rlca_planner",
+    "//learning/planners/cadrl:cadrl_planner",
 ]
 
 cc_binary(

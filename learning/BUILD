@@ -6,7 +6,10 @@ package(default_visibility = ["//visibility:public"])
 proto_library(
     name = "train_spec_proto",
     srcs = ["train_spec.proto"],
-    deps = ["//proto:experiment_spec_proto"],
+    deps = [
+        "//learning/planners/rlca:rlca_config_proto",
+        "//proto:experiment_spec_proto",
+    ],
 )
 
 cc_proto_library(

@@ -6,7 +6,9 @@ proto_library(
     name = "local_planner_config_proto",
     srcs = ["local_planner_config.proto"],
     deps = [
+        "//learning/planners/cadrl:cadrl_config_proto",
         "//learning/planners/drl:drl_config_proto",
+        "//learning/planners/rlca:rlca_config_proto",
         "//planning/local/dwa:dwa_config_proto",
         "//planning/local/mpc:mpc_config_proto",
         "//planning/local/straight_line:straight_line_config_proto",

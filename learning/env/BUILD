@@ -45,6 +45,7 @@ cc_library(
         ":curriculum",
         "//core:robot_model",
         "//core:status_macros",
+        "//learning/planners/rlca:safety_policy",
         "//proto:spec_conversions",
         "//learning:train_spec_cc_proto",
         "//learning/ppo:ppo_state_cc_proto",
@@ -90,6 +91,17 @@ cc_test(
     deps = [
         ":vec_env",
         "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "drl_model_compat_test",
+    srcs = ["test/drl_model_compat_test.cc"],
+    data = ["//learning/models/drl:drl_policy"],
+    deps = [
+        ":agent_io",
+        "//learning/ppo:policy_model",
         "//third_party:gtest_main",
     ],
 )

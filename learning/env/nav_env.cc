@@ -7,6 +7,7 @@
 #include "core/status_macros.h"
 #include "learning/env/agent_io.h"
 #include "learning/env/curriculum.h"
+#include "learning/planners/rlca/safety_policy.h"
 #include "planning/local/local_planner_registry.h"
 #include "proto/spec_conversions.h"
 #include "sim/episode_layout.h"
@@ -46,6 +47,10 @@ absl::Status ValidateEnvSpec(const learning::TrainSpec& spec) {
   if (spec.action().kind() == learning::ActionSpec::KIND_UNSPECIFIED) {
     return absl::InvalidArgumentError("action.kind must be set");
   }
+  if (spec.action().has_safety()) {
+    RETURN_IF_ERROR(
+        ValidateRlcaSafety(spec.action().safety(), "action.safety"));
+  }
   if (spec.episodes_per_map() < 1 || spec.max_layout_attempts() < 1) {
     return absl::InvalidArgumentError(
         absl::StrCat("episodes_per_map = ", spec.episodes_per_map(),
@@ -73,6 +78,10 @@ absl::Status NavEnv::Init() {
                                                   w.lidar().num_beams()));
   obs_size_ = layout_.feature_size();
   for (int s : layout_.scan_sizes()) obs_size_ += s;
+  if (layout_.scan_sizes_size() > 1 &&
+      spec_.observation().kind() == learning::ObservationSpec::LOCAL_PLANNER) {
+    scan_history_.emplace(layout_.scan_sizes_size(), layout_.scan_sizes(0));
+  }
   if (spec_.action().kind() == learning::ActionSpec::CONTINUOUS_TWIST) {
     action_.set_kind(learning::ActionSpace::GAUSSIAN);
     action_.set_size(2);
@@ -179,6 +188,10 @@ absl::Status NavEnv::Reset(int64_t episode, int stage) {
   for (auto& p : planners_) p->Reset();
   pose_ = localizer_->Localize(world_->robot_pose());
   subgoal_ = scheduler_->Subgoal(pose_, goal_);
+  if (scan_history_) {
+    scan_history_->Clear();
+    scan_history_->Push(world_->scan());
+  }
   last_command_ = Twist();
   episode_return_ = 0.0;
   decisions_ = 0;
@@ -196,6 +209,12 @@ void NavEnv::Observe(float* out) const {
     in.goal = goal_.position();
     in.last_command = last_command_;
     in.velocity = world_->robot_velocity();
+    in.scan_history = scan_history_ ? &*scan_history_ : nullptr;
+    std::vector<DynamicObstacle> agents;
+    if (spec_.observation().nearest_agents() > 0) {
+      agents = world_->obstacles();
+      in.agents = &agents;
+    }
     BuildLocalObservation(spec_.observation(), layout_, robot_, in, out);
     return;
   }
@@ -213,7 +232,12 @@ void NavEnv::Observe(float* out) const {
 }
 
 Twist NavEnv::Command(const float* action) {
-  if (planners_.empty()) return ActionToTwist(action, robot_);
+  if (planners_.empty()) {
+    const Twist t = ActionToTwist(action, robot_);
+    if (!spec_.action().has_safety()) return t;
+    return ApplyRlcaSafety(spec_.action().safety(), world_->scan(), robot_, t)
+        .command;
+  }
   const int k = std::clamp(static_cast<int>(action[0]), 0,
                            static_cast<int>(planners_.size()) - 1);
   const std::vector<DynamicObstacle> obstacles = world_->obstacles();
@@ -241,6 +265,7 @@ EnvStepInfo NavEnv::Step(const float* action) {
     const Vec2 prev = world_->robot_pose().position();
     const int prev_collisions = world_->collision_count();
     world_->Step(cmd);
+    if (scan_history_) scan_history_->Push(world_->scan());
     const EpisodeOutcome outcome = tracker_->Update(*world_);
     info.reward += ControlStepReward(cmd, prev, prev_collisions);
     last_command_ = cmd;

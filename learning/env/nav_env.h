@@ -14,9 +14,13 @@
 //    FailedPrecondition when none is found.
 //  - Step(action) runs action.control_steps_per_decision control steps
 //    (World::Step, 0.1 s each): CONTINUOUS_TWIST maps the action through
-//    ActionToTwist; DISCRETE_PLANNER runs the selected planner of
+//    ActionToTwist (then the RLCA safety policy when action.safety is set
+//    and enabled); DISCRETE_PLANNER runs the selected planner of
 //    world.planners each control step. Returns the summed reward and, when
 //    the episode ended, its outcome. After done the caller must Reset.
+//  - Stacked-scan observations (observation.scan_history_frames > 1): the
+//    env pushes every control step's scan into its ScanHistory; agent
+//    observations (nearest_agents > 0) see the simulator's obstacles.
 //  - Not thread-safe; distinct envs may step concurrently.
 
 #include <cstdint>
@@ -26,6 +30,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/robot_model.h"
+#include "learning/env/agent_io.h"
 #include "learning/ppo/ppo_state.pb.h"
 #include "learning/train_spec.pb.h"
 #include "perception/costmap.h"
@@ -123,6 +128,7 @@ class NavEnv {
   double planner_ms_ = 0.0;
   int planner_calls_ = 0;
   Scan static_scan_, dyn_scan_;
+  std::optional<ScanHistory> scan_history_;  // scan_history_frames > 1
 };
 
 }  // namespace aio

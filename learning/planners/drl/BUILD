@@ -34,6 +34,7 @@ cc_library(
 cc_test(
     name = "drl_planner_test",
     srcs = ["test/drl_planner_test.cc"],
+    data = ["//learning/models/cadrl:cadrl_policy"],
     deps = [
         ":drl_planner",
         "//core:file_io",

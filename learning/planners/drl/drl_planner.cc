@@ -33,18 +33,19 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> DrlPlanner::Create(
         ": not a local-planner policy (need a 2-D Gaussian action and "
         "observation kind LOCAL_PLANNER)"));
   }
-  const int beams = model->layout().scan_sizes_size() == 1
-                        ? model->layout().scan_sizes(0)
-                        : -1;
-  learning::ObservationSpec pooled = obs_spec;
-  pooled.set_scan_beams(0);  // the model's scan size is the pooled one
-  const absl::StatusOr<learning::ObservationLayout> expect =
-      MakeObservationLayout(pooled, beams > 0 ? beams : 1);
-  if (!expect.ok() ||
-      expect->feature_size() != model->layout().feature_size()) {
+  // One scan and no agents: an RLCA (scan history) or CADRL (agents) model
+  // needs its own planner.
+  if (obs_spec.scan_history_frames() != 1 || obs_spec.nearest_agents() != 0 ||
+      model->layout().scan_sizes_size() != 1) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "drl.model_path: ", path, ": a DRL policy sees one scan and no agents ",
+        "(this model: scan_history_frames = ", obs_spec.scan_history_frames(),
+        ", nearest_agents = ", obs_spec.nearest_agents(),
+        "); use the rlca or cadrl planner for it"));
+  }
+  if (absl::Status s = CheckModelLayout(obs_spec, model->layout()); !s.ok()) {
     return absl::InvalidArgumentError(
-        absl::StrCat("drl.model_path: ", path,
-                     ": observation layout does not match its spec"));
+        absl::StrCat("drl.model_path: ", path, ": ", s.message()));
   }
   const learning::ObservationSpec spec_copy = obs_spec;
   return std::unique_ptr<LocalPlanner>(new DrlPlanner(

@@ -26,6 +26,20 @@ void BM_TebClosedLoop(benchmark::State& state) {
 // Arg: enable_homotopy_class_planning (0 off, 1 on).
 BENCHMARK(BM_TebClosedLoop)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// What the fallbacks cost: Arg 0 defaults; 1 without the reversing check
+// (reversing_band_fraction > 1); 2 without evasion (stop when infeasible);
+// 3 without both.
+void BM_TebFallbacks(benchmark::State& state) {
+  proto::LocalPlannerConfig config;
+  config.mutable_teb();
+  if (state.range(0) & 1) config.mutable_teb()->set_reversing_band_fraction(2.0);
+  if (state.range(0) & 2) config.mutable_teb()->mutable_evasion()->set_enabled(false);
+  auto planner = std::move(CreateLocalPlanner(config, RobotModel())).value();
+  test_support::RunPlannerBenchmark(state, planner.get(),
+                                    test_support::PlannerBenchmarkOptions());
+}
+BENCHMARK(BM_TebFallbacks)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
 void BM_TebColdStart(benchmark::State& state) {
   auto planner = MakeTeb(false);
   test_support::PlannerBenchmarkOptions options;

@@ -117,6 +117,14 @@ TEST(DrlPlannerTest, RejectsMissingAndWrongModels) {
   EXPECT_NE(wrong.status().message().find("not a local-planner policy"),
             std::string::npos)
       << wrong.status();
+  // A CADRL model (agents, no scan) is a local-planner policy too, but not
+  // one this planner can feed.
+  auto cadrl =
+      CreateLocalPlanner(Config("learning/models/cadrl/cadrl_policy.pb"), robot);
+  ASSERT_FALSE(cadrl.ok());
+  EXPECT_NE(cadrl.status().message().find("use the rlca or cadrl planner"),
+            std::string::npos)
+      << cadrl.status();
   const std::string junk = std::string(std::getenv("TEST_TMPDIR")) + "/junk.pb";
   ASSERT_TRUE(WriteFileAtomic(junk, "\xff\xff garbage").ok());
   EXPECT_FALSE(CreateLocalPlanner(Config(junk), robot).ok());
