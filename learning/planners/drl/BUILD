@@ -21,8 +21,9 @@ cc_library(
     alwayslink = True,
     deps = [
         ":drl_config_cc_proto",
-        "//core:file_io",
+        "//core:status_macros",
         "//learning/env:agent_io",
+        "//learning/planners/common:learned_model",
         "//learning/ppo:policy_model",
         "//planning/local:local_planner",
         "//planning/local:local_planner_registry",

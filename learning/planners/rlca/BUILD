@@ -36,8 +36,9 @@ cc_library(
     deps = [
         ":rlca_config_cc_proto",
         ":safety_policy",
-        "//core:file_io",
+        "//core:status_macros",
         "//learning/env:agent_io",
+        "//learning/planners/common:learned_model",
         "//learning/ppo:policy_model",
         "//planning/local:local_planner",
         "//planning/local:local_planner_registry",

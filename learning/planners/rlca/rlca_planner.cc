@@ -3,33 +3,12 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
-#include "core/file_io.h"
+#include "core/status_macros.h"
+#include "learning/planners/common/learned_model.h"
 #include "learning/planners/rlca/safety_policy.h"
 #include "planning/local/local_planner_registry.h"
 
 namespace aio {
-namespace {
-
-absl::Status CheckRlcaModel(const PolicyModel& m, const std::string& path) {
-  const learning::ObservationSpec& spec = m.observation_spec();
-  if (m.action_space().kind() != learning::ActionSpace::GAUSSIAN ||
-      m.action_space().size() != 2 ||
-      spec.kind() != learning::ObservationSpec::LOCAL_PLANNER ||
-      spec.scan_history_frames() < 1) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "rlca.model_path: ", path,
-        ": not an RLCA policy (need a 2-D Gaussian action, observation kind "
-        "LOCAL_PLANNER and scan_history_frames >= 1)"));
-  }
-  const absl::Status layout = CheckModelLayout(spec, m.layout());
-  if (!layout.ok()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("rlca.model_path: ", path, ": ", layout.message()));
-  }
-  return absl::OkStatus();
-}
-
-}  // namespace
 
 absl::StatusOr<std::unique_ptr<LocalPlanner>> RlcaPlanner::Create(
     const proto::LocalPlannerConfig& config, const RobotModel& robot) {
@@ -42,17 +21,16 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> RlcaPlanner::Create(
   }
   const absl::Status safety = ValidateRlcaSafety(c.safety(), "rlca.safety");
   if (!safety.ok()) return safety;
-  const std::string path = ResolveInputPath(c.model_path());
-  absl::StatusOr<PolicyModel> model = PolicyModel::Load(path);
-  if (!model.ok()) {
-    return absl::Status(
-        model.status().code(),
-        absl::StrCat("rlca.model_path: ", model.status().message()));
-  }
-  const absl::Status ok = CheckRlcaModel(*model, path);
-  if (!ok.ok()) return ok;
+  ASSIGN_OR_RETURN(
+      PolicyModel model,
+      LoadLearnedPlannerModel(
+          "rlca", c.model_path(),
+          [](const learning::ObservationSpec& s) {
+            return s.scan_history_frames() >= 1;
+          },
+          "scan_history_frames >= 1"));
   return std::unique_ptr<LocalPlanner>(
-      new RlcaPlanner(LocalPlannerLabel(config), robot, c, *std::move(model)));
+      new RlcaPlanner(LocalPlannerLabel(config), robot, c, std::move(model)));
 }
 
 RlcaPlanner::RlcaPlanner(std::string name, const RobotModel& robot,
@@ -84,15 +62,9 @@ LocalPlanResult RlcaPlanner::DoPlan(const LocalPlanInput& input) {
   }
   history_.Push(*input.scan);
   last_time_s_ = input.time_s;
-  LocalObservationInput in;
-  in.scan = input.scan;
-  in.pose = input.pose;
-  in.subgoal = input.subgoal.position();
-  in.goal = input.goal.position();
+  LocalObservationInput in = ObservationInputFor(input);
   in.last_command = last_command_;
-  in.velocity = input.velocity;
   in.scan_history = &history_;
-  in.agents = input.obstacles;
   BuildLocalObservation(obs_spec_, model_.layout(), robot(), in,
                         observation_.data());
   float action[2];

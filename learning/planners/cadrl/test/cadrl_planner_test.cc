@@ -138,7 +138,7 @@ TEST(CadrlPlannerTest, ClearErrorsForBadConfigs) {
   auto wrong =
       CreateLocalPlanner(Config(WritePolicy(scan, "scan.pb")), RobotModel());
   ASSERT_FALSE(wrong.ok());
-  EXPECT_NE(wrong.status().message().find("not a CADRL policy"),
+  EXPECT_NE(wrong.status().message().find("not a policy for the cadrl planner"),
             std::string::npos)
       << wrong.status();
   // Spec and layout disagree (3 agents in the spec, 2 in the network).

@@ -179,7 +179,7 @@ TEST(RlcaPlannerTest, ClearErrorsForBadConfigs) {
   auto wrong =
       CreateLocalPlanner(Config(WritePolicy(no_scan, "ns.pb")), RobotModel());
   ASSERT_FALSE(wrong.ok());
-  EXPECT_NE(wrong.status().message().find("not an RLCA policy"),
+  EXPECT_NE(wrong.status().message().find("not a policy for the rlca planner"),
             std::string::npos)
       << wrong.status();
   learning::ExportedPolicy two = MakePolicy(0, 0);
