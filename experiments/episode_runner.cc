@@ -136,6 +136,7 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   }
   row.outcome = EpisodeOutcomeName(tracker.outcome());
   row.collisions = tracker.collisions();
+  row.static_collisions = w.static_collision_count();
   row.path_length_m = tracker.path_length_m();
   row.travel_time_s = tracker.time_s();
   row.planner_usage = absl::StrCat(row.planner, ":1");

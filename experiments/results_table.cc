@@ -14,7 +14,7 @@
 namespace aio {
 namespace {
 
-constexpr int kEpisodeColumns = 20;
+constexpr int kEpisodeColumns = 21;
 
 std::string Quote(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -83,11 +83,13 @@ std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows) {
     SummaryRow s;
     std::tie(s.planner, s.map, s.agents) = key;
     s.episodes = static_cast<int>(group.size());
-    int successes = 0, collision_free = 0, timeouts = 0, collisions = 0;
+    int successes = 0, collision_free = 0, timeouts = 0, collisions = 0,
+        static_collisions = 0;
     double length = 0.0, time = 0.0;
     std::vector<double> p50, p95, it50;
     for (const EpisodeRow* r : group) {
       collisions += r->collisions;
+      static_collisions += r->static_collisions;
       if (r->collisions == 0) ++collision_free;
       if (r->outcome == "timeout") ++timeouts;
       if (r->outcome == "success") {
@@ -105,6 +107,7 @@ std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows) {
     s.success_rate = successes / n;
     s.collision_free_rate = collision_free / n;
     s.collisions_per_episode = collisions / n;
+    s.static_collisions_per_episode = static_collisions / n;
     s.timeout_rate = timeouts / n;
     s.path_length_m = successes ? length / successes : 0.0;
     s.travel_time_s = successes ? time / successes : 0.0;
@@ -120,7 +123,7 @@ std::string EpisodesCsvHeader() {
   return "planner,map,agents,world_index,episode,seed,outcome,collisions,"
          "path_length_m,travel_time_s,planner_calls,planner_ms_mean,"
          "planner_ms_p50,planner_ms_p95,iteration_ms_mean,iteration_ms_p50,"
-         "planner_usage,note,success,collision_free\n";
+         "planner_usage,note,success,collision_free,static_collisions\n";
 }
 
 std::string EpisodeCsvLine(const EpisodeRow& r) {
@@ -132,7 +135,7 @@ std::string EpisodeCsvLine(const EpisodeRow& r) {
       Num(r.planner_ms_p95), ",", Num(r.iteration_ms_mean), ",",
       Num(r.iteration_ms_p50), ",", Quote(r.planner_usage), ",", Quote(r.note),
       ",", r.outcome == "success" ? 1 : 0, ",", r.collisions == 0 ? 1 : 0,
-      "\n");
+      ",", r.static_collisions, "\n");
 }
 
 std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
@@ -145,7 +148,8 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
   std::string out =
       "planner,map,agents,episodes,success_rate,collision_free_rate,"
       "collisions_per_episode,timeout_rate,path_length_m,travel_time_s,"
-      "planner_ms_p50,planner_ms_p95,iteration_ms_p50\n";
+      "planner_ms_p50,planner_ms_p95,iteration_ms_p50,"
+      "static_collisions_per_episode\n";
   for (const SummaryRow& s : rows) {
     absl::StrAppend(&out, Quote(s.planner), ",", Quote(s.map), ",", s.agents,
                     ",", s.episodes, ",", Num(s.success_rate), ",",
@@ -153,7 +157,8 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
                     Num(s.collisions_per_episode), ",", Num(s.timeout_rate),
                     ",", Num(s.path_length_m), ",", Num(s.travel_time_s), ",",
                     Num(s.planner_ms_p50), ",", Num(s.planner_ms_p95), ",",
-                    Num(s.iteration_ms_p50), "\n");
+                    Num(s.iteration_ms_p50), ",",
+                    Num(s.static_collisions_per_episode), "\n");
   }
   return out;
 }
@@ -165,7 +170,7 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
   for (absl::string_view raw : absl::StrSplit(text, '\n')) {
     ++line_no;
     std::string line(raw);
-    if (line.empty() || line_no == 1 && line.rfind("planner,", 0) == 0) continue;
+    if (line.empty() || (line_no == 1 && line.rfind("planner,", 0) == 0)) continue;
     const std::vector<std::string> f = SplitCsvLine(line);
     auto bad = [&](const char* column) {
       return absl::InvalidArgumentError(absl::StrCat(
@@ -187,6 +192,9 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     if (!absl::SimpleAtoi(f[4], &r.episode)) return bad("episode");
     if (!absl::SimpleAtoi(f[5], &r.seed)) return bad("seed");
     if (!absl::SimpleAtoi(f[7], &r.collisions)) return bad("collisions");
+    if (!absl::SimpleAtoi(f[20], &r.static_collisions)) {
+      return bad("static_collisions");
+    }
     if (!absl::SimpleAtod(f[8], &r.path_length_m)) return bad("path_length_m");
     if (!absl::SimpleAtod(f[9], &r.travel_time_s)) return bad("travel_time_s");
     if (!absl::SimpleAtoi(f[10], &r.planner_calls)) return bad("planner_calls");

@@ -22,6 +22,7 @@ struct EpisodeRow {
   unsigned long long seed = 0;
   std::string outcome;  // success / collision / timeout / error
   int collisions = 0;
+  int static_collisions = 0;  // of `collisions`: with walls (the static map)
   double path_length_m = 0.0;
   double travel_time_s = 0.0;
   int planner_calls = 0;
@@ -45,6 +46,7 @@ struct SummaryRow {
   double success_rate = 0.0;
   double collision_free_rate = 0.0;
   double collisions_per_episode = 0.0;
+  double static_collisions_per_episode = 0.0;  // with walls only
   double timeout_rate = 0.0;
   double path_length_m = 0.0;   // mean over successful episodes
   double travel_time_s = 0.0;   // mean over successful episodes

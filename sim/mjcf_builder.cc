@@ -57,7 +57,7 @@ std::string BuildWorldMjcf(const proto::ExperimentSpec& spec,
         &x, "    <pair geom1=\"robot\" geom2=\"wall_slot_%d\" condim=\"1\"/>\n",
         i);
   }
-  for (int k = 0; k < num_obstacles; ++k) {
+  for (int k = 0; spec.obstacles().push_robot() && k < num_obstacles; ++k) {
     absl::StrAppendFormat(
         &x, "    <pair geom1=\"robot\" geom2=\"obstacle_%d\" condim=\"1\"/>\n",
         k);

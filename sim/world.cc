@@ -147,11 +147,13 @@ absl::Status World::Reset(const EpisodeLayout& layout, uint64_t episode_seed) {
   rng_.seed(MixSeed(episode_seed, kWorldSalt));
   steps_ = 0;
   collision_count_ = 0;
+  static_collision_count_ = 0;
   status_ = absl::OkStatus();
   MujocoGuard guard;
   if (AIO_MUJOCO_SETJMP(guard) == 0) mj_forward(model_, data_);
   status_ = guard.status();
   in_collision_ = status_.ok() && data_->ncon > 0;
+  in_static_collision_ = status_.ok() && TouchesWall();
   if (status_.ok()) UpdateScan();
   return status_;
 }
@@ -190,6 +192,27 @@ void World::AssignWallSlots() {
   }
 }
 
+bool World::TouchesWall() const {
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    if (model_->geom_group[con.geom1] == 0 || model_->geom_group[con.geom2] == 0) {
+      return true;  // group 0: wall slots (mjcf_builder)
+    }
+  }
+  return false;
+}
+
+bool World::OverlapsPassThroughObstacle() const {
+  if (spec_.obstacles().push_robot()) return false;  // MuJoCo contacts count
+  const Vec2 robot(data_->qpos[qpos_adr_[0]], data_->qpos[qpos_adr_[1]]);
+  const double r = spec_.robot().radius_m();
+  for (size_t k = 0; k < obstacle_geom_.size(); ++k) {
+    const mjtNum* p = &model_->geom_pos[3 * obstacle_geom_[k]];
+    if ((Vec2(p[0], p[1]) - robot).norm() < r + motion_.radii()[k]) return true;
+  }
+  return false;
+}
+
 bool World::RunSubsteps(MujocoGuard* guard, double v, double w) {
   if (AIO_MUJOCO_SETJMP(*guard) != 0) return false;
   const std::vector<Vec2>& target = motion_.positions();
@@ -206,7 +229,8 @@ bool World::RunSubsteps(MujocoGuard* guard, double v, double w) {
     data_->ctrl[1] = servo_gain_[1] * v * std::sin(th);
     data_->ctrl[2] = servo_gain_[2] * w;
     mj_step(model_, data_);
-    touched_ = touched_ || data_->ncon > 0;
+    touched_ = touched_ || data_->ncon > 0 || OverlapsPassThroughObstacle();
+    touched_static_ = touched_static_ || TouchesWall();
   }
   return true;
 }
@@ -233,6 +257,7 @@ void World::StepPhysicsOnly(const Twist& command) {
   motion_.Advance(control_period_s_, time_s(), start, &rng_);
   AssignWallSlots();
   touched_ = false;
+  touched_static_ = false;
   MujocoGuard guard;
   const bool ran = RunSubsteps(&guard, v, w);
   status_ = CheckMujocoWarnings(guard);
@@ -249,6 +274,8 @@ void World::StepPhysicsOnly(const Twist& command) {
   ++steps_;
   if (touched_ && !in_collision_) ++collision_count_;
   in_collision_ = touched_;
+  if (touched_static_ && !in_static_collision_) ++static_collision_count_;
+  in_static_collision_ = touched_static_;
 }
 
 void World::Step(const Twist& command) {

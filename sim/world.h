@@ -79,6 +79,10 @@ class World {
   double time_s() const { return steps_ * control_period_s_; }
   bool in_collision() const { return in_collision_; }
   int collision_count() const { return collision_count_; }
+  // Rising edges of touching a wall (static map) only; the rest of
+  // collision_count() are dynamic obstacles and pedestrians (or both at
+  // once).
+  int static_collision_count() const { return static_collision_count_; }
   const OccupancyGrid& map() const { return field_.grid(); }
   const absl::Status& status() const { return status_; }
 
@@ -123,6 +127,13 @@ class World {
   int64_t steps_ = 0;
   bool in_collision_ = false;
   bool touched_ = false;
+  // spec.obstacles.push_robot false: does the robot's footprint overlap an
+  // obstacle (at the current substep)?
+  bool OverlapsPassThroughObstacle() const;
+  bool TouchesWall() const;  // a MuJoCo contact with a wall slot now
+  bool touched_static_ = false;
+  bool in_static_collision_ = false;
+  int static_collision_count_ = 0;
   int collision_count_ = 0;
   absl::Status status_;
 };

@@ -199,6 +199,76 @@ TEST_F(WorldTest, PedestrianContactCountsAsCollision) {
   EXPECT_TRUE((*world)->status().ok()) << (*world)->status();
 }
 
+// A pedestrian walks straight through a standing robot.
+struct PassResult {
+  int collisions = 0;
+  double robot_displacement_m = 0.0;
+};
+PassResult WalkThroughRobot(proto::ExperimentSpec spec, bool push_robot) {
+  spec.mutable_obstacles()->set_push_robot(push_robot);
+  const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
+  EpisodeLayout layout = StartAt(5.0, 5.0, 0.0);
+  ObstacleLayout ped;
+  ped.position = Vec2(7.0, 5.0);
+  ped.radius_m = 0.3;
+  ped.speed_mps = 1.0;
+  ped.motion_model = proto::WAYPOINTS;
+  ped.waypoints = {Vec2(2.0, 5.0)};
+  layout.obstacles.push_back(ped);
+  auto world = World::Create(spec, map, layout, 1);
+  EXPECT_TRUE(world.ok()) << world.status();
+  for (int i = 0; i < 40; ++i) (*world)->Step({0.0, 0.0});
+  EXPECT_TRUE((*world)->status().ok()) << (*world)->status();
+  return {(*world)->collision_count(),
+          ((*world)->robot_pose().position() - Vec2(5.0, 5.0)).norm()};
+}
+
+TEST_F(WorldTest, WallCollisionIsCountedAsStatic) {
+  const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
+  EpisodeLayout layout = StartAt(5.0, 5.0, 0.0);
+  ObstacleLayout ped;
+  ped.position = Vec2(7.0, 5.0);
+  ped.radius_m = 0.3;
+  ped.speed_mps = 1.0;
+  ped.motion_model = proto::WAYPOINTS;
+  ped.waypoints = {Vec2(7.0, 5.0)};
+  layout.obstacles.push_back(ped);
+  auto world = World::Create(spec_, map, layout, 1);
+  ASSERT_TRUE(world.ok()) << world.status();
+  // Reverse away from the standing pedestrian into the west wall.
+  for (int i = 0; i < 400 && (*world)->static_collision_count() == 0; ++i) {
+    (*world)->Step({-0.15, 0.0});
+  }
+  EXPECT_EQ((*world)->static_collision_count(), 1);
+  EXPECT_EQ((*world)->collision_count(), 1);
+}
+
+TEST_F(WorldTest, PassThroughPedestrianCountsOnceAndDoesNotPush) {
+  const PassResult solid = WalkThroughRobot(spec_, true);
+  const PassResult ghost = WalkThroughRobot(spec_, false);
+  EXPECT_GT(solid.robot_displacement_m, 0.2);  // shoved along
+  EXPECT_LT(ghost.robot_displacement_m, 1e-6);
+  EXPECT_EQ(ghost.collisions, 1);  // one overlap, one rising edge
+}
+
+TEST_F(WorldTest, PedestrianCollisionIsNotAWallCollision) {
+  spec_.mutable_obstacles()->set_push_robot(true);
+  const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
+  EpisodeLayout layout = StartAt(5.0, 5.0, 0.0);
+  ObstacleLayout ped;
+  ped.position = Vec2(6.0, 5.0);
+  ped.radius_m = 0.3;
+  ped.speed_mps = 1.0;
+  ped.motion_model = proto::WAYPOINTS;
+  ped.waypoints = {Vec2(2.0, 5.0)};
+  layout.obstacles.push_back(ped);
+  auto world = World::Create(spec_, map, layout, 1);
+  ASSERT_TRUE(world.ok()) << world.status();
+  for (int i = 0; i < 5; ++i) (*world)->Step({0.0, 0.0});
+  EXPECT_GE((*world)->collision_count(), 1);
+  EXPECT_EQ((*world)->static_collision_count(), 0);
+}
+
 TEST_F(WorldTest, ResetWithOtherObstacleCountIsRejected) {
   const OccupancyGrid map = BoxedGrid(50, 50, 0.1);
   EpisodeLayout layout = StartAt(2.5, 2.5, 0.0);
