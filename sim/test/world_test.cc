@@ -24,6 +24,20 @@ EpisodeLayout StartAt(double x, double y, double theta) {
   return l;
 }
 
+// The robot at (5, 5) heading +x and one 0.3 m pedestrian walking at 1 m/s
+// from `from` to `to`.
+EpisodeLayout RobotAndPedestrian(const Vec2& from, const Vec2& to) {
+  EpisodeLayout l = StartAt(5.0, 5.0, 0.0);
+  ObstacleLayout ped;
+  ped.position = from;
+  ped.radius_m = 0.3;
+  ped.speed_mps = 1.0;
+  ped.motion_model = proto::WAYPOINTS;
+  ped.waypoints = {to};
+  l.obstacles.push_back(ped);
+  return l;
+}
+
 TEST_F(WorldTest, StraightLineDistanceMatchesCommandedSpeed) {
   const OccupancyGrid map = BoxedGrid(200, 200, 0.1);  // 20 m square
   auto world = World::Create(spec_, map, StartAt(5.0, 10.0, 0.0), 1);
@@ -184,14 +198,7 @@ TEST_F(WorldTest, CollisionsAreCountedOnRisingEdges) {
 
 TEST_F(WorldTest, PedestrianContactCountsAsCollision) {
   const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
-  EpisodeLayout layout = StartAt(5.0, 5.0, 0.0);
-  ObstacleLayout ped;
-  ped.position = Vec2(7.0, 5.0);
-  ped.radius_m = 0.3;
-  ped.speed_mps = 1.0;
-  ped.motion_model = proto::WAYPOINTS;
-  ped.waypoints = {Vec2(2.0, 5.0)};
-  layout.obstacles.push_back(ped);
+  const EpisodeLayout layout = RobotAndPedestrian(Vec2(7.0, 5.0), Vec2(2.0, 5.0));
   auto world = World::Create(spec_, map, layout, 1);
   ASSERT_TRUE(world.ok()) << world.status();
   for (int i = 0; i < 20; ++i) (*world)->Step({0.0, 0.0});
@@ -207,14 +214,7 @@ struct PassResult {
 PassResult WalkThroughRobot(proto::ExperimentSpec spec, bool push_robot) {
   spec.mutable_obstacles()->set_push_robot(push_robot);
   const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
-  EpisodeLayout layout = StartAt(5.0, 5.0, 0.0);
-  ObstacleLayout ped;
-  ped.position = Vec2(7.0, 5.0);
-  ped.radius_m = 0.3;
-  ped.speed_mps = 1.0;
-  ped.motion_model = proto::WAYPOINTS;
-  ped.waypoints = {Vec2(2.0, 5.0)};
-  layout.obstacles.push_back(ped);
+  const EpisodeLayout layout = RobotAndPedestrian(Vec2(7.0, 5.0), Vec2(2.0, 5.0));
   auto world = World::Create(spec, map, layout, 1);
   EXPECT_TRUE(world.ok()) << world.status();
   for (int i = 0; i < 40; ++i) (*world)->Step({0.0, 0.0});
@@ -225,14 +225,7 @@ PassResult WalkThroughRobot(proto::ExperimentSpec spec, bool push_robot) {
 
 TEST_F(WorldTest, WallCollisionIsCountedAsStatic) {
   const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
-  EpisodeLayout layout = StartAt(5.0, 5.0, 0.0);
-  ObstacleLayout ped;
-  ped.position = Vec2(7.0, 5.0);
-  ped.radius_m = 0.3;
-  ped.speed_mps = 1.0;
-  ped.motion_model = proto::WAYPOINTS;
-  ped.waypoints = {Vec2(7.0, 5.0)};
-  layout.obstacles.push_back(ped);
+  const EpisodeLayout layout = RobotAndPedestrian(Vec2(7.0, 5.0), Vec2(7.0, 5.0));
   auto world = World::Create(spec_, map, layout, 1);
   ASSERT_TRUE(world.ok()) << world.status();
   // Reverse away from the standing pedestrian into the west wall.
@@ -254,14 +247,7 @@ TEST_F(WorldTest, PassThroughPedestrianCountsOnceAndDoesNotPush) {
 TEST_F(WorldTest, PedestrianCollisionIsNotAWallCollision) {
   spec_.mutable_obstacles()->set_push_robot(true);
   const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
-  EpisodeLayout layout = StartAt(5.0, 5.0, 0.0);
-  ObstacleLayout ped;
-  ped.position = Vec2(6.0, 5.0);
-  ped.radius_m = 0.3;
-  ped.speed_mps = 1.0;
-  ped.motion_model = proto::WAYPOINTS;
-  ped.waypoints = {Vec2(2.0, 5.0)};
-  layout.obstacles.push_back(ped);
+  const EpisodeLayout layout = RobotAndPedestrian(Vec2(6.0, 5.0), Vec2(2.0, 5.0));
   auto world = World::Create(spec_, map, layout, 1);
   ASSERT_TRUE(world.ok()) << world.status();
   for (int i = 0; i < 5; ++i) (*world)->Step({0.0, 0.0});

@@ -37,6 +37,7 @@ cc_test(
     name = "cadrl_planner_test",
     srcs = ["test/cadrl_planner_test.cc"],
     deps = [
+        "//learning/planners/common:test_support",
         ":cadrl_planner",
         "//core:file_io",
         "//learning/ppo:ppo_state_cc_proto",

@@ -14,3 +14,20 @@ cc_library(
         "//third_party:absl",
     ],
 )
+
+cc_library(
+    name = "test_support",
+    testonly = True,
+    srcs = ["test_support.cc"],
+    hdrs = ["test_support.h"],
+    deps = [
+        "//core:file_io",
+        "//core:geometry",
+        "//core:scan",
+        "//learning/ppo:ppo_state_cc_proto",
+        "//perception:costmap",
+        "//perception:perception_config_cc_proto",
+        "//planning/local:local_planner",
+        "//third_party:gtest_main",
+    ],
+)

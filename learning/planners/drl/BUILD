@@ -37,6 +37,7 @@ cc_test(
     srcs = ["test/drl_planner_test.cc"],
     data = ["//learning/models/cadrl:cadrl_policy"],
     deps = [
+        "//learning/planners/common:test_support",
         ":drl_planner",
         "//core:file_io",
         "//learning/ppo:ppo_state_cc_proto",

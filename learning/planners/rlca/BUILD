@@ -60,6 +60,7 @@ cc_test(
     name = "rlca_planner_test",
     srcs = ["test/rlca_planner_test.cc"],
     deps = [
+        "//learning/planners/common:test_support",
         ":rlca_planner",
         "//core:file_io",
         "//learning/ppo:ppo_state_cc_proto",

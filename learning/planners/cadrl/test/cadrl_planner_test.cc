@@ -9,6 +9,7 @@
 
 #include "core/file_io.h"
 #include "gtest/gtest.h"
+#include "learning/planners/common/test_support.h"
 #include "learning/ppo/ppo_state.pb.h"
 #include "planning/local/local_planner_registry.h"
 
@@ -59,13 +60,6 @@ learning::ExportedPolicy MakePolicy() {
   return p;
 }
 
-std::string WritePolicy(const learning::ExportedPolicy& p,
-                        const std::string& name) {
-  const std::string path = std::string(std::getenv("TEST_TMPDIR")) + "/" + name;
-  EXPECT_TRUE(WriteFileAtomic(path, p.SerializeAsString()).ok());
-  return path;
-}
-
 proto::LocalPlannerConfig Config(const std::string& path) {
   proto::LocalPlannerConfig c;
   c.mutable_cadrl();
@@ -73,35 +67,12 @@ proto::LocalPlannerConfig Config(const std::string& path) {
   return c;
 }
 
-struct InputFixture {
-  Scan scan;
-  Path2 path;
-  std::vector<DynamicObstacle> agents;
-  std::optional<Costmap> costmap;
-  LocalPlanInput in;
-  InputFixture() {
-    scan.angle_increment_rad = 2 * M_PI / 360;
-    scan.ranges.assign(360, 3.5f);
-    OccupancyGrid grid;
-    grid.width = grid.height = 4;
-    grid.resolution_m = 1.0;
-    grid.occupied.assign(16, 0);
-    costmap.emplace(*Costmap::Create(grid, perception::PerceptionConfig()));
-    in.scan = &scan;
-    in.global_path = &path;
-    in.obstacles = &agents;
-    in.costmap = &*costmap;
-    in.subgoal = {2.0, 0.0, 0.0};
-    in.goal = {5.0, 0.0, 0.0};
-  }
-};
-
 TEST(CadrlPlannerTest, ReadsTheNearestAgentInTheRobotFrame) {
-  auto planner = CreateLocalPlanner(Config(WritePolicy(MakePolicy(), "p.pb")),
+  auto planner = CreateLocalPlanner(Config(test_support::WritePolicyToTestDir(MakePolicy(), "p.pb")),
                                     RobotModel());
   ASSERT_TRUE(planner.ok()) << planner.status();
   EXPECT_EQ((*planner)->name(), "cadrl");
-  InputFixture f;
+  test_support::LearnedPlannerInput f;
   // Robot at (1, 1) facing +y; agent 2 m straight ahead, another farther.
   f.in.pose = {1.0, 1.0, M_PI / 2};
   f.agents.resize(2);
@@ -136,7 +107,7 @@ TEST(CadrlPlannerTest, ClearErrorsForBadConfigs) {
   learning::ExportedPolicy scan = MakePolicy();
   scan.mutable_observation_spec()->set_scan_history_frames(1);
   auto wrong =
-      CreateLocalPlanner(Config(WritePolicy(scan, "scan.pb")), RobotModel());
+      CreateLocalPlanner(Config(test_support::WritePolicyToTestDir(scan, "scan.pb")), RobotModel());
   ASSERT_FALSE(wrong.ok());
   EXPECT_NE(wrong.status().message().find("not a policy for the cadrl planner"),
             std::string::npos)
@@ -145,7 +116,7 @@ TEST(CadrlPlannerTest, ClearErrorsForBadConfigs) {
   learning::ExportedPolicy mismatch = MakePolicy();
   mismatch.mutable_observation_spec()->set_nearest_agents(3);
   auto bad =
-      CreateLocalPlanner(Config(WritePolicy(mismatch, "mm.pb")), RobotModel());
+      CreateLocalPlanner(Config(test_support::WritePolicyToTestDir(mismatch, "mm.pb")), RobotModel());
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("does not match"), std::string::npos)
       << bad.status();
@@ -154,7 +125,7 @@ TEST(CadrlPlannerTest, ClearErrorsForBadConfigs) {
 TEST(CadrlPlannerTest, ShippedModelLoadsAndCommandsWithinLimits) {
   auto planner = CreateLocalPlanner(Config(""), RobotModel());
   ASSERT_TRUE(planner.ok()) << planner.status();
-  InputFixture f;
+  test_support::LearnedPlannerInput f;
   const RobotModel robot;
   f.agents.resize(8);
   for (int k = 0; k < 30; ++k) {

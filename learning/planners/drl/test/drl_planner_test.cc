@@ -6,6 +6,7 @@
 
 #include "core/file_io.h"
 #include "gtest/gtest.h"
+#include "learning/planners/common/test_support.h"
 #include "learning/ppo/ppo_state.pb.h"
 #include "planning/local/local_planner_registry.h"
 
@@ -51,13 +52,6 @@ learning::ExportedPolicy MakePolicy(learning::ActionSpace::Kind kind) {
   return p;
 }
 
-std::string WritePolicy(const learning::ExportedPolicy& p,
-                        const std::string& name) {
-  const std::string path = std::string(std::getenv("TEST_TMPDIR")) + "/" + name;
-  EXPECT_TRUE(WriteFileAtomic(path, p.SerializeAsString()).ok());
-  return path;
-}
-
 proto::LocalPlannerConfig Config(const std::string& path) {
   proto::LocalPlannerConfig c;
   c.mutable_drl()->set_model_path(path);
@@ -66,7 +60,7 @@ proto::LocalPlannerConfig Config(const std::string& path) {
 
 TEST(DrlPlannerTest, RegisteredAndMapsPolicyOutputToCommand) {
   const std::string path =
-      WritePolicy(MakePolicy(learning::ActionSpace::GAUSSIAN), "p.pb");
+      test_support::WritePolicyToTestDir(MakePolicy(learning::ActionSpace::GAUSSIAN), "p.pb");
   RobotModel robot;
   auto planner = CreateLocalPlanner(Config(path), robot);
   ASSERT_TRUE(planner.ok()) << planner.status();
@@ -111,7 +105,7 @@ TEST(DrlPlannerTest, RejectsMissingAndWrongModels) {
   EXPECT_NE(missing.status().message().find("drl.model_path"),
             std::string::npos);
   const std::string cat =
-      WritePolicy(MakePolicy(learning::ActionSpace::CATEGORICAL), "cat.pb");
+      test_support::WritePolicyToTestDir(MakePolicy(learning::ActionSpace::CATEGORICAL), "cat.pb");
   auto wrong = CreateLocalPlanner(Config(cat), robot);
   ASSERT_FALSE(wrong.ok());
   EXPECT_NE(wrong.status().message().find("not a local-planner policy"),

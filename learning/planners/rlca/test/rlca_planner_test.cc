@@ -7,6 +7,7 @@
 
 #include "core/file_io.h"
 #include "gtest/gtest.h"
+#include "learning/planners/common/test_support.h"
 #include "learning/ppo/ppo_state.pb.h"
 #include "planning/local/local_planner_registry.h"
 
@@ -59,13 +60,6 @@ learning::ExportedPolicy MakePolicy(float v_bias, float w_bias) {
   return p;
 }
 
-std::string WritePolicy(const learning::ExportedPolicy& p,
-                        const std::string& name) {
-  const std::string path = std::string(std::getenv("TEST_TMPDIR")) + "/" + name;
-  EXPECT_TRUE(WriteFileAtomic(path, p.SerializeAsString()).ok());
-  return path;
-}
-
 proto::LocalPlannerConfig Config(const std::string& path) {
   proto::LocalPlannerConfig c;
   if (!path.empty())
@@ -75,60 +69,30 @@ proto::LocalPlannerConfig Config(const std::string& path) {
   return c;
 }
 
-Scan Uniform(float r) {
-  Scan s;
-  s.angle_increment_rad = 2 * M_PI / 360;
-  s.range_max_m = 3.5;
-  s.ranges.assign(360, r);
-  return s;
-}
-
-// A planner input with borrowed members owned by the fixture.
-struct InputFixture {
-  Scan scan = Uniform(3.5f);
-  Path2 path;
-  std::vector<DynamicObstacle> agents;
-  std::optional<Costmap> costmap;
-  LocalPlanInput in;
-  InputFixture() {
-    OccupancyGrid grid;
-    grid.width = grid.height = 4;
-    grid.resolution_m = 1.0;
-    grid.occupied.assign(16, 0);
-    costmap.emplace(*Costmap::Create(grid, perception::PerceptionConfig()));
-    in.scan = &scan;
-    in.global_path = &path;
-    in.obstacles = &agents;
-    in.costmap = &*costmap;
-    in.subgoal = {2.0, 0.0, 0.0};
-    in.goal = {5.0, 0.0, 0.0};
-  }
-};
-
 TEST(RlcaPlannerTest, StacksTheLastScansAndResetsAfterAGap) {
-  const std::string path = WritePolicy(MakePolicy(0.0f, 0.0f), "hist.pb");
+  const std::string path = test_support::WritePolicyToTestDir(MakePolicy(0.0f, 0.0f), "hist.pb");
   auto planner = CreateLocalPlanner(Config(path), RobotModel());
   ASSERT_TRUE(planner.ok()) << planner.status();
   EXPECT_EQ((*planner)->name(), "rlca");
-  InputFixture f;
+  test_support::LearnedPlannerInput f;
   // v = 0.1 * oldest frame's range * v_max (0.3).
   const float ranges[] = {1.0f, 2.0f, 3.0f, 3.0f, 3.0f};
   const double expect_v[] = {0.03, 0.03, 0.03, 0.06, 0.09};
   for (int k = 0; k < 5; ++k) {
-    f.scan = Uniform(ranges[k]);
+    f.scan = test_support::UniformScan(ranges[k]);
     f.in.time_s = 0.1 * k;
     auto r = (*planner)->Plan(f.in);
     ASSERT_TRUE(r.ok()) << r.status();
     EXPECT_NEAR(r->command.v, expect_v[k], 1e-5) << "call " << k;
   }
   // 5 s later (not called meanwhile): the history restarts.
-  f.scan = Uniform(1.0f);
+  f.scan = test_support::UniformScan(1.0f);
   f.in.time_s = 5.0;
   auto r = (*planner)->Plan(f.in);
   ASSERT_TRUE(r.ok());
   EXPECT_NEAR(r->command.v, 0.03, 1e-5);
   // Reset() too.
-  f.scan = Uniform(3.0f);
+  f.scan = test_support::UniformScan(3.0f);
   f.in.time_s = 5.1;
   (*planner)->Reset();
   r = (*planner)->Plan(f.in);
@@ -137,10 +101,10 @@ TEST(RlcaPlannerTest, StacksTheLastScansAndResetsAfterAGap) {
 
 TEST(RlcaPlannerTest, SafetyLayerSlowsAndStopsNearObstacles) {
   // Policy: v = 0.1 * 3.5 + 0.65 = 1.0 -> v_max; w = -0.2 * w_max.
-  const std::string path = WritePolicy(MakePolicy(0.65f, -0.2f), "safe.pb");
+  const std::string path = test_support::WritePolicyToTestDir(MakePolicy(0.65f, -0.2f), "safe.pb");
   auto planner = CreateLocalPlanner(Config(path), RobotModel());
   ASSERT_TRUE(planner.ok()) << planner.status();
-  InputFixture f;
+  test_support::LearnedPlannerInput f;
   auto r = (*planner)->Plan(f.in);
   ASSERT_TRUE(r.ok());
   EXPECT_NEAR(r->command.v, 0.3, 1e-5);
@@ -177,7 +141,7 @@ TEST(RlcaPlannerTest, ClearErrorsForBadConfigs) {
   learning::ExportedPolicy no_scan = MakePolicy(0, 0);
   no_scan.mutable_observation_spec()->set_scan_history_frames(0);
   auto wrong =
-      CreateLocalPlanner(Config(WritePolicy(no_scan, "ns.pb")), RobotModel());
+      CreateLocalPlanner(Config(test_support::WritePolicyToTestDir(no_scan, "ns.pb")), RobotModel());
   ASSERT_FALSE(wrong.ok());
   EXPECT_NE(wrong.status().message().find("not a policy for the rlca planner"),
             std::string::npos)
@@ -185,9 +149,9 @@ TEST(RlcaPlannerTest, ClearErrorsForBadConfigs) {
   learning::ExportedPolicy two = MakePolicy(0, 0);
   two.mutable_observation_spec()->set_scan_history_frames(2);
   EXPECT_FALSE(
-      CreateLocalPlanner(Config(WritePolicy(two, "two.pb")), RobotModel())
+      CreateLocalPlanner(Config(test_support::WritePolicyToTestDir(two, "two.pb")), RobotModel())
           .ok());
-  proto::LocalPlannerConfig bad = Config(WritePolicy(MakePolicy(0, 0), "b.pb"));
+  proto::LocalPlannerConfig bad = Config(test_support::WritePolicyToTestDir(MakePolicy(0, 0), "b.pb"));
   bad.mutable_rlca()->mutable_safety()->set_stop_clearance_m(1.0);
   auto s = CreateLocalPlanner(bad, RobotModel());
   ASSERT_FALSE(s.ok());
@@ -197,12 +161,12 @@ TEST(RlcaPlannerTest, ClearErrorsForBadConfigs) {
 TEST(RlcaPlannerTest, ShippedModelLoadsAndCommandsWithinLimits) {
   auto planner = CreateLocalPlanner(Config(""), RobotModel());
   ASSERT_TRUE(planner.ok()) << planner.status();
-  InputFixture f;
+  test_support::LearnedPlannerInput f;
   const RobotModel robot;
   for (int k = 0; k < 20; ++k) {
     f.in.time_s = 0.1 * k;
     f.in.pose = {0.02 * k, 0.0, 0.05 * k};
-    f.scan = Uniform(3.5f);
+    f.scan = test_support::UniformScan(3.5f);
     for (int i = 100; i < 130; ++i) f.scan.ranges[i] = 0.8f + 0.01f * k;
     auto r = (*planner)->Plan(f.in);
     ASSERT_TRUE(r.ok()) << r.status();
