@@ -17,6 +17,13 @@ std::string WritePolicyToTestDir(const learning::ExportedPolicy& policy,
   return path;
 }
 
+void ExpectNamesMissingModel(const absl::Status& status,
+                             const std::string& field, const std::string& path) {
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find(field), std::string::npos) << status;
+  EXPECT_NE(status.message().find(path), std::string::npos) << status;
+}
+
 Scan UniformScan(float range_m) {
   Scan s;
   s.angle_increment_rad = 2 * M_PI / 360;

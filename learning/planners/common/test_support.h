@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "core/geometry.h"
 #include "core/scan.h"
 #include "learning/ppo/ppo_state.pb.h"
@@ -23,6 +24,11 @@ std::string WritePolicyToTestDir(const learning::ExportedPolicy& policy,
 
 // A 360-beam scan (angle_min 0, 1 degree apart), every range `range_m`.
 Scan UniformScan(float range_m);
+
+// Expects `status` to be an error naming `field` (e.g. "rlca.model_path")
+// and the missing file `path`.
+void ExpectNamesMissingModel(const absl::Status& status,
+                             const std::string& field, const std::string& path);
 
 struct LearnedPlannerInput {
   Scan scan = UniformScan(3.5f);

@@ -41,6 +41,7 @@ cc_library(
         ":local_obstacles",
         "//core:geometry",
         "//core:robot_model",
+        "//planning/local:config_check",
         "//third_party:absl",
     ],
 )

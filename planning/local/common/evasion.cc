@@ -5,6 +5,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "planning/local/config_check.h"
 
 namespace aio {
 namespace {
@@ -67,20 +68,20 @@ std::optional<Evasion> EvasiveCommand(const Pose2& pose, const Twist& velocity,
   return best;
 }
 
-std::string EvasionConfigError(const planning::EvasionConfig& c) {
-  if (!(c.horizon_s() > 0.0)) {
-    return absl::StrCat("evasion.horizon_s = ", c.horizon_s(), " must be > 0");
-  }
-  if (!(c.step_s() > 0.0) || c.step_s() > c.horizon_s()) {
-    return absl::StrCat("evasion.step_s = ", c.step_s(),
-                        " must be in (0, horizon_s]");
-  }
-  if (c.linear_samples() < 1 || c.angular_samples() < 1) {
-    return absl::StrCat("evasion.linear_samples = ", c.linear_samples(),
-                        ", angular_samples = ", c.angular_samples(),
-                        ": both must be >= 1");
-  }
-  return "";
+absl::Status CheckEvasionConfig(absl::string_view planner,
+                                const planning::EvasionConfig& c) {
+  const std::string section = absl::StrCat(planner, ".evasion");
+  const absl::Status checks[] = {
+      CheckConfigField(section, c.horizon_s() > 0.0, "horizon_s",
+                       c.horizon_s(), "> 0"),
+      CheckConfigField(section, c.step_s() > 0.0 && c.step_s() <= c.horizon_s(),
+                       "step_s", c.step_s(), "in (0, horizon_s]"),
+      CheckConfigField(section, c.linear_samples() >= 1, "linear_samples",
+                       c.linear_samples(), ">= 1"),
+      CheckConfigField(section, c.angular_samples() >= 1, "angular_samples",
+                       c.angular_samples(), ">= 1"),
+  };
+  return FirstError(checks);
 }
 
 }  // namespace aio

@@ -14,6 +14,9 @@
 
 #include <optional>
 
+#include "absl/status/status.h"
+#include "absl/strings/string_view.h"
+
 #include "core/geometry.h"
 #include "core/robot_model.h"
 #include "planning/local/common/evasion_config.pb.h"
@@ -32,8 +35,9 @@ std::optional<Evasion> EvasiveCommand(const Pose2& pose, const Twist& velocity,
                                       const LocalObstacleSet& obstacles,
                                       const planning::EvasionConfig& config);
 
-// InvalidArgument-style message ("field = value must be ...") for a bad
-// config, empty when it is valid.
-std::string EvasionConfigError(const planning::EvasionConfig& config);
+// InvalidArgument "<planner>.evasion.<field> = <value>: must be <rule>"
+// for a bad config (planning/local/config_check.h format), else OK.
+absl::Status CheckEvasionConfig(absl::string_view planner,
+                                const planning::EvasionConfig& config);
 
 }  // namespace aio

@@ -33,6 +33,7 @@ cc_library(
     visibility = ["//visibility:public"],
     alwayslink = True,
     deps = [
+        "//core:status_macros",
         "//planning/local:config_check",
         ":mpc_config_cc_proto",
         ":mpc_costs",

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "ceres/ceres.h"
+#include "core/status_macros.h"
 #include "planning/local/common/evasion.h"
 #include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
@@ -81,13 +82,8 @@ absl::Status Validate(const MpcConfig& c) {
       Check(c.detour_search_dist_m() >= 0.0, "detour_search_dist_m",
             c.detour_search_dist_m(), ">= 0"),
   };
-  for (const absl::Status& s : checks) {
-    if (!s.ok()) return s;
-  }
-  if (const std::string e = EvasionConfigError(c.evasion()); !e.empty()) {
-    return absl::InvalidArgumentError("mpc." + e);
-  }
-  return absl::OkStatus();
+  RETURN_IF_ERROR(FirstError(checks));
+  return CheckEvasionConfig("mpc", c.evasion());
 }
 
 }  // namespace

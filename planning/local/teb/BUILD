@@ -55,6 +55,7 @@ cc_library(
     visibility = ["//visibility:public"],
     alwayslink = True,
     deps = [
+        "//core:status_macros",
         "//planning/local:config_check",
         "//planning/local/common:evasion",
         "//planning/local/common:local_obstacles",

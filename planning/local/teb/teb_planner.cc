@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "absl/strings/str_cat.h"
+#include "core/status_macros.h"
 #include "planning/local/common/evasion.h"
 #include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
@@ -127,13 +128,8 @@ absl::Status Validate(const TebConfig& c) {
       Check(c.reversing_band_fraction() >= 0.0, "reversing_band_fraction",
             c.reversing_band_fraction(), ">= 0"),
   };
-  for (const absl::Status& s : checks) {
-    if (!s.ok()) return s;
-  }
-  if (const std::string e = EvasionConfigError(c.evasion()); !e.empty()) {
-    return absl::InvalidArgumentError("teb." + e);
-  }
-  return absl::OkStatus();
+  RETURN_IF_ERROR(FirstError(checks));
+  return CheckEvasionConfig("teb", c.evasion());
 }
 
 }  // namespace

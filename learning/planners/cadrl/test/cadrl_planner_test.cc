@@ -97,12 +97,8 @@ TEST(CadrlPlannerTest, ReadsTheNearestAgentInTheRobotFrame) {
 TEST(CadrlPlannerTest, ClearErrorsForBadConfigs) {
   auto missing =
       CreateLocalPlanner(Config("/nonexistent/cadrl_model.pb"), RobotModel());
-  ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.status().message().find("cadrl.model_path"),
-            std::string::npos);
-  EXPECT_NE(missing.status().message().find("/nonexistent/cadrl_model.pb"),
-            std::string::npos)
-      << missing.status();
+  test_support::ExpectNamesMissingModel(missing.status(), "cadrl.model_path",
+                                        "/nonexistent/cadrl_model.pb");
   // A scan-based (DRL / RLCA-like) model is not a CADRL policy.
   learning::ExportedPolicy scan = MakePolicy();
   scan.mutable_observation_spec()->set_scan_history_frames(1);

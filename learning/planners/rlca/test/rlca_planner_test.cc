@@ -132,12 +132,8 @@ TEST(RlcaPlannerTest, SafetyLayerSlowsAndStopsNearObstacles) {
 TEST(RlcaPlannerTest, ClearErrorsForBadConfigs) {
   auto missing =
       CreateLocalPlanner(Config("/nonexistent/rlca_model.pb"), RobotModel());
-  ASSERT_FALSE(missing.ok());
-  EXPECT_NE(missing.status().message().find("rlca.model_path"),
-            std::string::npos);
-  EXPECT_NE(missing.status().message().find("/nonexistent/rlca_model.pb"),
-            std::string::npos)
-      << missing.status();
+  test_support::ExpectNamesMissingModel(missing.status(), "rlca.model_path",
+                                        "/nonexistent/rlca_model.pb");
   learning::ExportedPolicy no_scan = MakePolicy(0, 0);
   no_scan.mutable_observation_spec()->set_scan_history_frames(0);
   auto wrong =

@@ -77,13 +77,13 @@ TEST(EvasionTest, PedestrianFromBehindIsOutrunOrDodged) {
 
 TEST(EvasionTest, BadConfigIsNamed) {
   planning::EvasionConfig config;
-  EXPECT_EQ(EvasionConfigError(config), "");
+  EXPECT_TRUE(CheckEvasionConfig("teb", config).ok());
   config.set_horizon_s(0.0);
-  EXPECT_NE(EvasionConfigError(config).find("evasion.horizon_s"),
+  EXPECT_NE(CheckEvasionConfig("teb", config).message().find("evasion.horizon_s"),
             std::string::npos);
   config.set_horizon_s(2.0);
   config.set_angular_samples(0);
-  EXPECT_NE(EvasionConfigError(config).find("angular_samples"),
+  EXPECT_NE(CheckEvasionConfig("teb", config).message().find("angular_samples"),
             std::string::npos);
 }
 
