@@ -61,7 +61,23 @@ void AppendTrajectoryLine(const World& w, const Twist& command,
                         result.solve_ms, collisions, min_range);
 }
 
+void AppendAgentLines(const World& w, std::string* out) {
+  const std::vector<DynamicObstacle> agents = w.obstacles();
+  for (size_t k = 0; k < agents.size(); ++k) {
+    const DynamicObstacle& a = agents[k];
+    absl::StrAppendFormat(out, "%.2f,%d,%.4f,%.4f,%.4f,%.4f,%.3f\n", w.time_s(),
+                          static_cast<int>(k), a.position.x(), a.position.y(),
+                          a.velocity.x(), a.velocity.y(), a.radius);
+  }
+}
+
 }  // namespace
+
+const std::string& AgentsCsvHeader() {
+  static const std::string kHeader =
+      "time_s,agent,x_m,y_m,vx_mps,vy_mps,radius_m\n";
+  return kHeader;
+}
 
 const std::string& TrajectoryCsvHeader() {
   static const std::string kHeader =
@@ -87,7 +103,7 @@ int NominalAgents(const WorldMap& map, const proto::ExperimentSpec& spec) {
 EpisodeRow RunEpisode(const EpisodeContext& ctx,
                       const proto::LocalPlannerConfig& planner_config,
                       int episode, uint64_t seed,
-                      std::string* trajectory_csv) {
+                      EpisodeRecording* recording) {
   const proto::ExperimentSpec& spec = *ctx.spec;
   EpisodeRow row;
   row.planner = LocalPlannerLabel(planner_config);
@@ -117,7 +133,10 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   std::vector<double> plan_ms, iteration_ms;
   World& w = **world;
   LocalPlanner& p = **planner;
-  if (trajectory_csv != nullptr) *trajectory_csv = TrajectoryCsvHeader();
+  if (recording != nullptr) {
+    recording->trajectory_csv = TrajectoryCsvHeader();
+    recording->agents_csv = AgentsCsvHeader();
+  }
   while (!tracker.done()) {
     const auto start = std::chrono::steady_clock::now();
     const NavigationFrame& frame = (*nav)->Update(
@@ -129,9 +148,10 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
     w.Step(result->command);
     if (!w.status().ok()) return ErrorRow(row, w.status());
     tracker.Update(w);
-    if (trajectory_csv != nullptr) {
+    if (recording != nullptr) {
       AppendTrajectoryLine(w, result->command, *result, row.planner,
-                           tracker.collisions(), trajectory_csv);
+                           tracker.collisions(), &recording->trajectory_csv);
+      AppendAgentLines(w, &recording->agents_csv);
     }
   }
   row.outcome = EpisodeOutcomeName(tracker.outcome());

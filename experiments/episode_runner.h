@@ -23,18 +23,29 @@ struct EpisodeContext {
 };
 
 // Never fails: problems become a row with outcome "error" and a note.
-// When `trajectory_csv` is non-null it receives one CSV line per control
-// step (TrajectoryCsvHeader() columns): the robot's pose and velocity, the
-// command, the active planner and its termination, the solve time, the
-// collision count so far and the nearest scan range — for plots.
+// Per-step CSV text of one episode, for plots.
+struct EpisodeRecording {
+  // One line per control step (TrajectoryCsvHeader() columns): the robot's
+  // pose and velocity, the command, the active planner and its termination,
+  // the solve time, the collision count so far and the nearest scan range.
+  std::string trajectory_csv;
+  // One line per control step and dynamic obstacle / pedestrian
+  // (AgentsCsvHeader() columns), at the same times as trajectory_csv.
+  std::string agents_csv;
+};
+
+// When `recording` is non-null it receives the episode's per-step CSVs.
 EpisodeRow RunEpisode(const EpisodeContext& context,
                       const proto::LocalPlannerConfig& planner_config,
                       int episode, uint64_t seed,
-                      std::string* trajectory_csv = nullptr);
+                      EpisodeRecording* recording = nullptr);
 
 // "time_s,x_m,y_m,yaw_rad,v_mps,w_radps,cmd_v_mps,cmd_w_radps,planner,
 //  termination,solve_ms,collisions,min_range_m\n"
 const std::string& TrajectoryCsvHeader();
+
+// "time_s,agent,x_m,y_m,vx_mps,vy_mps,radius_m\n" (world frame)
+const std::string& AgentsCsvHeader();
 
 // Nominal agent count of a world: the NN of a scenario named *_obsNN (the
 // original tables' column; eval_outdoor_obs10 has 9 agents), else the

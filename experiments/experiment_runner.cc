@@ -176,17 +176,22 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
       const Job& job = jobs[i];
       const PreparedWorld& pw = worlds[job.world];
       EpisodeContext ctx{&spec, &pw.map, pw.costmap.get(), job.world, pw.agents};
-      std::string trajectory;
+      EpisodeRecording recording;
       const bool record = job.episode < options.trajectories;
       EpisodeRow row = RunEpisode(ctx, spec.planners(job.planner), job.episode,
                                   EpisodeSeed(spec.seed(), job.world, job.episode),
-                                  record ? &trajectory : nullptr);
+                                  record ? &recording : nullptr);
       if (record) {
-        const std::string path = JoinPath(
-            trajectory_dir, absl::StrFormat("%s_w%d_%s_%d_e%03d.csv", row.planner,
+        const std::string stem = JoinPath(
+            trajectory_dir, absl::StrFormat("%s_w%d_%s_%d_e%03d", row.planner,
                                             job.world, row.map, row.agents, job.episode));
-        if (absl::Status s = WriteFileAtomic(path, trajectory); !s.ok()) {
-          row.note = std::string(s.message());
+        for (const auto& [suffix, text] :
+             {std::pair<const char*, const std::string*>{".csv", &recording.trajectory_csv},
+              {"_agents.csv", &recording.agents_csv}}) {
+          if (absl::Status s = WriteFileAtomic(absl::StrCat(stem, suffix), *text);
+              !s.ok()) {
+            row.note = std::string(s.message());
+          }
         }
       }
       std::lock_guard<std::mutex> lock(mu);

@@ -85,10 +85,11 @@ std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows) {
     s.episodes = static_cast<int>(group.size());
     int successes = 0, collision_free = 0, timeouts = 0, collisions = 0,
         static_collisions = 0;
-    double length = 0.0, time = 0.0;
+    double length = 0.0, time = 0.0, driven_s = 0.0;
     std::vector<double> p50, p95, it50;
     for (const EpisodeRow* r : group) {
       collisions += r->collisions;
+      driven_s += r->travel_time_s;
       static_collisions += r->static_collisions;
       if (r->collisions == 0) ++collision_free;
       if (r->outcome == "timeout") ++timeouts;
@@ -108,6 +109,7 @@ std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows) {
     s.collision_free_rate = collision_free / n;
     s.collisions_per_episode = collisions / n;
     s.static_collisions_per_episode = static_collisions / n;
+    s.collisions_per_minute = driven_s > 0.0 ? 60.0 * collisions / driven_s : 0.0;
     s.timeout_rate = timeouts / n;
     s.path_length_m = successes ? length / successes : 0.0;
     s.travel_time_s = successes ? time / successes : 0.0;
@@ -149,7 +151,7 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
       "planner,map,agents,episodes,success_rate,collision_free_rate,"
       "collisions_per_episode,timeout_rate,path_length_m,travel_time_s,"
       "planner_ms_p50,planner_ms_p95,iteration_ms_p50,"
-      "static_collisions_per_episode\n";
+      "static_collisions_per_episode,collisions_per_minute\n";
   for (const SummaryRow& s : rows) {
     absl::StrAppend(&out, Quote(s.planner), ",", Quote(s.map), ",", s.agents,
                     ",", s.episodes, ",", Num(s.success_rate), ",",
@@ -158,7 +160,8 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
                     ",", Num(s.path_length_m), ",", Num(s.travel_time_s), ",",
                     Num(s.planner_ms_p50), ",", Num(s.planner_ms_p95), ",",
                     Num(s.iteration_ms_p50), ",",
-                    Num(s.static_collisions_per_episode), "\n");
+                    Num(s.static_collisions_per_episode), ",",
+                    Num(s.collisions_per_minute), "\n");
   }
   return out;
 }
@@ -220,21 +223,31 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows,
     reference[{f[0], agents, f[2]}] = f;
   }
   std::string out = absl::StrFormat(
-      "%-16s %-20s %6s %5s %8s %8s %8s %8s %8s %9s %9s\n", "planner", "map",
-      "agents", "eps", "success", "coll/ep", "timeout", "path_m", "time_s",
-      "plan_p50", "plan_p95");
+      "%-16s %-20s %6s %5s %8s %8s %8s %8s %8s %8s %9s %9s\n", "planner", "map",
+      "agents", "eps", "success", "coll/ep", "coll/min", "timeout", "path_m",
+      "time_s", "plan_p50", "plan_p95");
   for (const SummaryRow& s : rows) {
     absl::StrAppendFormat(
-        &out, "%-16s %-20s %6d %5d %8.3f %8.3f %8.3f %8.2f %8.2f %9.3f %9.3f\n",
+        &out,
+        "%-16s %-20s %6d %5d %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %9.3f %9.3f\n",
         s.planner, s.map, s.agents, s.episodes, s.success_rate,
-        s.collisions_per_episode, s.timeout_rate, s.path_length_m,
-        s.travel_time_s, s.planner_ms_p50, s.planner_ms_p95);
+        s.collisions_per_episode, s.collisions_per_minute, s.timeout_rate,
+        s.path_length_m, s.travel_time_s, s.planner_ms_p50, s.planner_ms_p95);
     auto it = reference.find({s.map, s.agents, s.planner});
     if (it != reference.end()) {
       const auto& f = it->second;
+      // The original reports travel time of successful episodes only:
+      // its collisions per minute are approximate ("~").
+      double coll = 0.0, time = 0.0;
+      std::string per_minute;
+      if (absl::SimpleAtod(f[4], &coll) && absl::SimpleAtod(f[5], &time) &&
+          time > 0.0) {
+        per_minute = absl::StrFormat("~%.3f", 60.0 * coll / time);
+      }
       absl::StrAppendFormat(
-          &out, "  %-14s %-20s %6s %5s %8s %8s %8s %8s %8s %9s\n",
-          "(original)", "", "", "100", f[3], f[4], "", f[6], f[5], f[7]);
+          &out, "  %-14s %-20s %6s %5s %8s %8s %8s %8s %8s %8s %9s\n",
+          "(original)", "", "", "100", f[3], f[4], per_minute, "", f[6], f[5],
+          f[7]);
     }
   }
   return out;

@@ -47,6 +47,10 @@ struct SummaryRow {
   double collision_free_rate = 0.0;
   double collisions_per_episode = 0.0;
   double static_collisions_per_episode = 0.0;  // with walls only
+  // All collisions over all driving time (every episode, failed ones to
+  // their end) x 60: comparable between runs whose episodes differ in
+  // length.
+  double collisions_per_minute = 0.0;
   double timeout_rate = 0.0;
   double path_length_m = 0.0;   // mean over successful episodes
   double travel_time_s = 0.0;   // mean over successful episodes

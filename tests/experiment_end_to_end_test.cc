@@ -164,6 +164,26 @@ TEST(ExperimentEndToEndTest, RecordsTrajectoriesOfTheFirstEpisodes) {
   EXPECT_NEAR(t0, 0.1, 1e-9);
   EXPECT_NEAR(t1, row.travel_time_s, 0.051);
   EXPECT_EQ(last[11], std::to_string(row.collisions));
+
+  // The agents file: one line per step and scenario pedestrian, same times.
+  auto agents =
+      ReadFileToString(JoinPath(dir, "straight_line_w0_eval_outdoor_5_e000_agents.csv"));
+  ASSERT_TRUE(agents.ok()) << agents.status();
+  const std::vector<std::string> agent_lines =
+      absl::StrSplit(*agents, '\n', absl::SkipEmpty());
+  EXPECT_EQ(agent_lines[0] + "\n", AgentsCsvHeader());
+  ASSERT_EQ(agent_lines.size() - 1, 5 * (lines.size() - 1));
+  const std::vector<std::string> a0 = absl::StrSplit(agent_lines[1], ',');
+  const std::vector<std::string> a4 = absl::StrSplit(agent_lines[5], ',');
+  const std::vector<std::string> a_last = absl::StrSplit(agent_lines.back(), ',');
+  ASSERT_EQ(a0.size(), 7u);
+  EXPECT_EQ(a0[0], first[0]);
+  EXPECT_EQ(a0[1], "0");
+  EXPECT_EQ(a4[1], "4");
+  EXPECT_EQ(a_last[0], last[0]);
+  double radius = 0;
+  ASSERT_TRUE(absl::SimpleAtod(a0[6], &radius));
+  EXPECT_GT(radius, 0.0);
 }
 
 TEST(ExperimentEndToEndTest, BadPlannerConfigIsAnErrorBeforeRunning) {

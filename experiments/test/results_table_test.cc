@@ -83,6 +83,20 @@ TEST(SummaryTableTest, ShowsReferenceRowsWhenPresent) {
          "38.714,10.903,10.447,\n");
   EXPECT_THAT(table, ::testing::HasSubstr("(original)"));
   EXPECT_THAT(table, ::testing::HasSubstr("0.350"));
+  // 0.130 collisions over 38.714 s.
+  EXPECT_THAT(table, ::testing::HasSubstr("~0.201"));
+}
+
+TEST(SummaryTest, CollisionsPerMinuteCountEveryEpisodesDrivingTime) {
+  EpisodeRow a = Row("teb", "success", 2, 10, 0.1);
+  EpisodeRow b = Row("teb", "timeout", 1, 10, 0.1);
+  a.travel_time_s = 60.0;
+  b.travel_time_s = 120.0;
+  const auto s = SummarizeEpisodes({a, b});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].collisions_per_episode, 1.5);
+  EXPECT_DOUBLE_EQ(s[0].collisions_per_minute, 1.0);  // 3 in 3 minutes
+  EXPECT_DOUBLE_EQ(s[0].travel_time_s, 60.0);  // successful episodes only
 }
 
 }  // namespace

@@ -23,6 +23,8 @@ absl::string_view PlanTerminationName(PlanTermination t) {
       return "timeout";
     case PlanTermination::kInfeasible:
       return "infeasible";
+    case PlanTermination::kEvasive:
+      return "evasive";
   }
   return "unknown";
 }

@@ -47,6 +47,8 @@ enum class PlanTermination {
   kApproximate,  // usable but not converged (iteration limit)
   kTimeout,      // time budget hit; command is the best so far
   kInfeasible,   // no admissible command; command is a safe stop
+  kEvasive,      // a plan was found, but the command steps aside from a
+                 // dynamic obstacle it passes too close to (TEB/MPC evasion)
 };
 
 absl::string_view PlanTerminationName(PlanTermination t);

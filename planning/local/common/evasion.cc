@@ -10,20 +10,50 @@
 namespace aio {
 namespace {
 
+// Proportional heading gain of a turn-then-go candidate, (rad/s) / rad.
+constexpr double kTurnGain = 3.0;
+// A candidate must beat the plan it replaces by this much clearance.
+constexpr double kGuardMarginM = 0.02;
+
 double Approach(double from, double to, double max_step) {
   return from + std::clamp(to - from, -max_step, max_step);
 }
 
-// Worst clearance of the rollout of `command` from `pose`; stops early
+// One candidate: a constant command, or turn towards `heading` and drive
+// at `speed` once within the drive tolerance.
+struct Candidate {
+  bool turn_then_go = false;
+  Twist command;
+  double heading = 0.0;
+  double speed = 0.0;
+
+  Twist CommandAt(const Pose2& pose, const RobotModel& robot,
+                  const planning::EvasionConfig& config) const {
+    if (!turn_then_go) return command;
+    const double error = WrapAngle(heading - pose.theta);
+    return Twist{std::abs(error) < config.drive_heading_tolerance_rad() ? speed : 0.0,
+                 std::clamp(kTurnGain * error, -robot.w_max_radps, robot.w_max_radps)};
+  }
+};
+
+// Worst clearance of the rollout of `candidate` from `pose`; stops early
 // once it cannot beat `floor`.
-double RolloutClearance(Pose2 pose, Twist velocity, const Twist& command,
+// `dynamic`, if given, receives the worst clearance from the dynamic
+// obstacles alone that move at least config.guard_min_obstacle_speed_mps.
+double RolloutClearance(Pose2 pose, Twist velocity, const Candidate& candidate,
                         const RobotModel& robot, const LocalObstacleSet& obs,
-                        const planning::EvasionConfig& config, double floor) {
+                        const planning::EvasionConfig& config, double floor,
+                        double* dynamic = nullptr) {
   const double dt = config.step_s();
   const int steps = std::max(1, static_cast<int>(config.horizon_s() / dt + 0.5));
   double worst = obs.Clearance(pose.position(), 0.0, robot.radius_m,
                                config.horizon_s());
+  if (dynamic != nullptr) {
+    *dynamic = obs.DynamicClearance(pose.position(), 0.0, robot.radius_m,
+                                    config.guard_min_obstacle_speed_mps());
+  }
   for (int k = 1; k <= steps && worst > floor; ++k) {
+    const Twist command = candidate.CommandAt(pose, robot, config);
     velocity.v = Approach(velocity.v, command.v, robot.acc_lin_mps2 * dt);
     velocity.w = Approach(velocity.w, command.w, robot.acc_ang_radps2 * dt);
     pose.theta = WrapAngle(pose.theta + velocity.w * dt);
@@ -31,8 +61,54 @@ double RolloutClearance(Pose2 pose, Twist velocity, const Twist& command,
     pose.y += velocity.v * dt * std::sin(pose.theta);
     worst = std::min(worst, obs.Clearance(pose.position(), k * dt,
                                           robot.radius_m, config.horizon_s()));
+    if (dynamic != nullptr) {
+      *dynamic = std::min(
+          *dynamic, obs.DynamicClearance(pose.position(), k * dt, robot.radius_m,
+                                         config.guard_min_obstacle_speed_mps()));
+    }
   }
   return worst;
+}
+
+// The candidate with the largest worst clearance, if it beats `floor`
+// (the score to beat); `best` keeps its command and clearance.
+bool BestCandidate(const Pose2& pose, const Twist& velocity,
+                   const RobotModel& robot, const LocalObstacleSet& obstacles,
+                   const planning::EvasionConfig& config, double floor,
+                   Evasion* best) {
+  bool found = false;
+  auto consider = [&](const Candidate& c) {
+    const double clearance =
+        RolloutClearance(pose, velocity, c, robot, obstacles, config, floor);
+    if (clearance > floor) {
+      floor = clearance + 1e-6;
+      best->clearance_m = clearance;
+      best->command = c.CommandAt(pose, robot, config);
+      found = true;
+    }
+  };
+  const int nv = config.linear_samples(), nw = config.angular_samples();
+  for (int i = 0; i < nv; ++i) {
+    const double fv = nv > 1 ? static_cast<double>(i) / (nv - 1) : 1.0;
+    const double v = robot.v_min_mps + fv * (robot.v_max_mps - robot.v_min_mps);
+    for (int j = 0; j < nw; ++j) {
+      const double fw = nw > 1 ? static_cast<double>(j) / (nw - 1) : 0.5;
+      Candidate c;
+      c.command = Twist{v, (2.0 * fw - 1.0) * robot.w_max_radps};
+      consider(c);
+    }
+  }
+  const int nh = config.heading_samples();
+  for (int h = 0; h < nh; ++h) {
+    for (const double speed : {robot.v_max_mps, 0.5 * robot.v_max_mps}) {
+      Candidate c;
+      c.turn_then_go = true;
+      c.heading = WrapAngle(pose.theta + 2.0 * M_PI * h / nh);
+      c.speed = speed;
+      consider(c);
+    }
+  }
+  return found;
 }
 
 }  // namespace
@@ -42,29 +118,47 @@ std::optional<Evasion> EvasiveCommand(const Pose2& pose, const Twist& velocity,
                                       const LocalObstacleSet& obstacles,
                                       const planning::EvasionConfig& config) {
   if (!config.enabled() || obstacles.dynamic().empty()) return std::nullopt;
-  const double lowest = -1e9;
   Evasion best;
-  best.standing_clearance_m = RolloutClearance(pose, velocity, Twist{}, robot,
-                                               obstacles, config, lowest);
+  best.standing_clearance_m = RolloutClearance(
+      pose, velocity, Candidate{}, robot, obstacles, config, -1e9);
   if (best.standing_clearance_m >= config.trigger_clearance_m()) {
     return std::nullopt;
   }
   best.clearance_m = best.standing_clearance_m;
-  const int nv = config.linear_samples(), nw = config.angular_samples();
-  for (int i = 0; i < nv; ++i) {
-    const double fv = nv > 1 ? static_cast<double>(i) / (nv - 1) : 1.0;
-    const double v = robot.v_min_mps + fv * (robot.v_max_mps - robot.v_min_mps);
-    for (int j = 0; j < nw; ++j) {
-      const double fw = nw > 1 ? static_cast<double>(j) / (nw - 1) : 0.5;
-      const Twist cmd{v, (2.0 * fw - 1.0) * robot.w_max_radps};
-      const double c = RolloutClearance(pose, velocity, cmd, robot, obstacles,
-                                        config, best.clearance_m);
-      if (c > best.clearance_m + 1e-6) {
-        best.clearance_m = c;
-        best.command = cmd;
-      }
-    }
+  BestCandidate(pose, velocity, robot, obstacles, config,
+                best.standing_clearance_m + 1e-6, &best);
+  return best;
+}
+
+std::optional<Evasion> GuardCommand(const Pose2& pose, const Twist& velocity,
+                                    const RobotModel& robot,
+                                    const LocalObstacleSet& obstacles,
+                                    const planning::EvasionConfig& config,
+                                    const Twist& planned) {
+  if (!config.enabled() || !config.guard_plan() ||
+      obstacles.dynamic().empty()) {
+    return std::nullopt;
   }
+  // Holding the planned command: its closest approach to a predicted
+  // obstacle, and its worst clearance from everything.
+  Candidate plan;
+  plan.command = planned;
+  double dynamic = 0.0;
+  const double overall = RolloutClearance(pose, velocity, plan, robot,
+                                          obstacles, config, -1e9, &dynamic);
+  if (dynamic >= config.guard_clearance_m()) return std::nullopt;
+  Evasion best;
+  best.standing_clearance_m = RolloutClearance(
+      pose, velocity, Candidate{}, robot, obstacles, config, -1e9);
+  double floor = overall + kGuardMarginM;
+  bool found = false;
+  if (best.standing_clearance_m > floor) {
+    best.clearance_m = best.standing_clearance_m;
+    floor = best.standing_clearance_m + 1e-6;
+    found = true;
+  }
+  found |= BestCandidate(pose, velocity, robot, obstacles, config, floor, &best);
+  if (!found) return std::nullopt;
   return best;
 }
 
@@ -80,6 +174,14 @@ absl::Status CheckEvasionConfig(absl::string_view planner,
                        c.linear_samples(), ">= 1"),
       CheckConfigField(section, c.angular_samples() >= 1, "angular_samples",
                        c.angular_samples(), ">= 1"),
+      CheckConfigField(section, c.heading_samples() >= 0, "heading_samples",
+                       c.heading_samples(), ">= 0"),
+      CheckConfigField(section, c.guard_min_obstacle_speed_mps() >= 0.0,
+                       "guard_min_obstacle_speed_mps",
+                       c.guard_min_obstacle_speed_mps(), ">= 0"),
+      CheckConfigField(section, c.drive_heading_tolerance_rad() > 0.0,
+                       "drive_heading_tolerance_rad",
+                       c.drive_heading_tolerance_rad(), "> 0"),
   };
   return FirstError(checks);
 }

@@ -123,6 +123,17 @@ double LocalObstacleSet::Clearance(const Vec2& q, double t,
   return d - footprint_radius_m;
 }
 
+double LocalObstacleSet::DynamicClearance(const Vec2& q, double t,
+                                          double footprint_radius_m,
+                                          double min_speed_mps) const {
+  double d = std::numeric_limits<double>::infinity();
+  for (const DynamicObstacle& o : dynamic_) {
+    if (o.velocity.squaredNorm() < min_speed_mps * min_speed_mps) continue;
+    d = std::min(d, (o.position + t * o.velocity - q).norm() - o.radius);
+  }
+  return d - footprint_radius_m;
+}
+
 void LocalObstacleSet::NearestLeftRight(const Vec2& q, double heading,
                                         double max_dist_m, int* left,
                                         int* right) const {

@@ -48,6 +48,10 @@ class LocalObstacleSet {
   // footprint_radius_m + 1 m are not searched (clearance capped there).
   double Clearance(const Vec2& q, double t, double footprint_radius_m,
                    double prediction_horizon_s) const;
+  // The same from the dynamic obstacles only (their predicted positions at
+  // t) that move at least min_speed_mps; +infinity when there are none.
+  double DynamicClearance(const Vec2& q, double t, double footprint_radius_m,
+                          double min_speed_mps = 0.0) const;
 
   // The nearest points left and right of the line through q along
   // `heading` (rad) within max_dist_m (surface distance); -1 when none.

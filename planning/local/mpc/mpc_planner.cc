@@ -378,13 +378,18 @@ LocalPlanResult MpcPlanner::DoPlan(const LocalPlanInput& input) {
   }
   controls_ = best.controls;
   controls_time_s_ = input.time_s;
+  const Twist planned = Twist{controls_[0], controls_[1]};
+  const std::optional<Evasion> evasion = GuardCommand(
+      input.pose, input.velocity, robot(), obstacles_, config_.evasion(), planned);
   LocalPlanResult result;
-  result.command =
-      ClampToLimits(Twist{controls_[0], controls_[1]}, input.velocity, robot(),
-                    config_.control_period_s());
+  result.command = ClampToLimits(
+      evasion ? evasion->command : planned,
+      input.velocity, robot(), config_.control_period_s());
   result.trajectory = roll.states;
   result.termination =
-      best.converged ? PlanTermination::kOk : PlanTermination::kApproximate;
+      evasion ? PlanTermination::kEvasive
+              : best.converged ? PlanTermination::kOk
+                               : PlanTermination::kApproximate;
   result.iterations = best.iterations;
   return result;
 }

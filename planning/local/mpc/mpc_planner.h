@@ -10,8 +10,12 @@
 // first control, clamped to the robot's limits.
 //
 // Infeasible (solver failure, non-finite values, or a collision within the
-// first feasibility_check_steps): a decelerating stop command with
-// termination kInfeasible, and the warm start is dropped.
+// first feasibility_check_steps): termination kInfeasible, the warm start
+// is dropped, and the command is a decelerating stop — or, with `evasion`
+// (on by default), a step aside from a pedestrian coming at the robot. A
+// feasible solution whose first control, held, would pass within
+// evasion.guard_clearance_m of a moving pedestrian is overridden by an
+// evasive command (kEvasive); see planning/local/common/evasion.h.
 
 #include <memory>
 #include <optional>

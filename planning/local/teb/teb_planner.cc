@@ -323,13 +323,19 @@ LocalPlanResult TebPlanner::DoPlan(const LocalPlanInput& input) {
     return result;
   }
   LocalPlanResult result;
-  result.command = ClampToLimits(BandCommand(band_), input.velocity, robot(),
-                                 config_.control_period_s());
   result.trajectory.reserve(band_.size());
   for (int i = 0; i < band_.size(); ++i)
     result.trajectory.push_back(band_.Pose(i));
+  const Twist planned = BandCommand(band_);
+  const std::optional<Evasion> evasion = GuardCommand(
+      input.pose, input.velocity, robot(), obstacles_, config_.evasion(), planned);
+  result.command = ClampToLimits(evasion ? evasion->command : planned,
+                                 input.velocity, robot(),
+                                 config_.control_period_s());
   result.termination =
-      stats.converged ? PlanTermination::kOk : PlanTermination::kApproximate;
+      evasion ? PlanTermination::kEvasive
+              : stats.converged ? PlanTermination::kOk
+                                : PlanTermination::kApproximate;
   result.iterations = iterations;
   return result;
 }

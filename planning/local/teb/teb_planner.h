@@ -9,9 +9,13 @@
 // two poses, clamped to the robot's limits.
 //
 // Infeasible (solver failure, NaNs, a collision among the first
-// feasibility_check_no_poses poses, or a band through a wall anywhere): a
-// decelerating stop command with termination kInfeasible, and the band is
-// dropped.
+// feasibility_check_no_poses poses, or a band through a wall anywhere):
+// termination kInfeasible, the band is dropped, and the command is a
+// decelerating stop — or, with `evasion` (on by default), a step aside
+// when a pedestrian is coming at the robot. With evasion, a feasible band
+// whose command, held, would pass within evasion.guard_clearance_m of a
+// moving pedestrian is overridden by an evasive command (kEvasive); see
+// planning/local/common/evasion.h.
 //
 // With enable_homotopy_class_planning, candidate bands are also initialised
 // around the nearest obstacles on either side and the cheapest wins. A

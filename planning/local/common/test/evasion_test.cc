@@ -1,5 +1,6 @@
 #include "planning/local/common/evasion.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gtest/gtest.h"
@@ -75,6 +76,97 @@ TEST(EvasionTest, PedestrianFromBehindIsOutrunOrDodged) {
   EXPECT_GT(evasion->clearance_m, evasion->standing_clearance_m + 0.05);
 }
 
+// Min footprint clearance from the scene's discs.
+double DiscClearance(const PlannerScene& scene, const RobotModel& robot) {
+  double c = 1e9;
+  for (const DynamicObstacle& o : scene.obstacles) {
+    c = std::min(c, (o.position - scene.pose.position()).norm() - o.radius -
+                        robot.radius_m);
+  }
+  return c;
+}
+
+// A pedestrian crossing from the left at 1 m/s meets a robot that holds
+// 0.3 m/s straight ahead about 2 s from now.
+PlannerScene CrossingFromTheLeft() {
+  PlannerScene scene = OpenRoom();
+  scene.velocity = Twist{0.3, 0.0};
+  scene.obstacles = {{{5.7, 7.0}, {0.0, -1.0}, 0.3}};
+  scene.Rescan();
+  return scene;
+}
+
+TEST(GuardTest, SafePlanIsKept) {
+  PlannerScene scene = OpenRoom();
+  scene.velocity = Twist{0.3, 0.0};
+  scene.obstacles = {{{5.0, 7.0}, {1.0, 0.0}, 0.3}};  // parallel, 2 m aside
+  scene.Rescan();
+  EXPECT_FALSE(GuardCommand(scene.pose, scene.velocity, RobotModel(),
+                            Build(scene), planning::EvasionConfig(),
+                            Twist{0.3, 0.0})
+                   .has_value());
+}
+
+// A standing pedestrian is the planner's business (it plans around it;
+// holding its current command would not): no override.
+TEST(GuardTest, StandingPedestrianDoesNotTrigger) {
+  PlannerScene scene = OpenRoom();
+  scene.velocity = Twist{0.3, 0.0};
+  scene.obstacles = {{{6.0, 5.0}, {0.01, 0.0}, 0.3}};
+  scene.Rescan();
+  EXPECT_FALSE(GuardCommand(scene.pose, scene.velocity, RobotModel(),
+                            Build(scene), planning::EvasionConfig(),
+                            Twist{0.3, 0.0})
+                   .has_value());
+  planning::EvasionConfig every;
+  every.set_guard_min_obstacle_speed_mps(0.0);
+  EXPECT_TRUE(GuardCommand(scene.pose, scene.velocity, RobotModel(),
+                           Build(scene), every, Twist{0.3, 0.0})
+                  .has_value());
+}
+
+TEST(GuardTest, PlanIntoACrossingPedestrianIsReplaced) {
+  const PlannerScene scene = CrossingFromTheLeft();
+  const RobotModel robot;
+  const auto guarded = GuardCommand(scene.pose, scene.velocity, robot,
+                                    Build(scene), planning::EvasionConfig(),
+                                    Twist{0.3, 0.0});
+  ASSERT_TRUE(guarded.has_value());
+  EXPECT_GT(guarded->clearance_m, 0.0);
+  EXPECT_GT(std::abs(guarded->command.v - 0.3) + std::abs(guarded->command.w),
+            0.05);
+
+  planning::EvasionConfig off;
+  off.set_guard_plan(false);
+  EXPECT_FALSE(GuardCommand(scene.pose, scene.velocity, robot, Build(scene),
+                            off, Twist{0.3, 0.0})
+                   .has_value());
+}
+
+// Closed loop: a "planner" that always drives straight at 0.3 m/s is hit
+// by the crossing pedestrian; guarded, it is not.
+TEST(GuardTest, GuardedStraightDriverIsNotHit) {
+  const RobotModel robot;
+  for (const bool guard : {false, true}) {
+    PlannerScene scene = CrossingFromTheLeft();
+    planning::EvasionConfig config;
+    config.set_guard_plan(guard);
+    double worst = DiscClearance(scene, robot);
+    for (int k = 0; k < 50; ++k) {
+      const Twist planned{0.3, 0.0};
+      const auto guarded = GuardCommand(scene.pose, scene.velocity, robot,
+                                        Build(scene), config, planned);
+      scene.Step(guarded ? guarded->command : planned, 0.1);
+      worst = std::min(worst, DiscClearance(scene, robot));
+    }
+    if (guard) {
+      EXPECT_GT(worst, 0.0);
+    } else {
+      EXPECT_LT(worst, 0.0);
+    }
+  }
+}
+
 TEST(EvasionTest, BadConfigIsNamed) {
   planning::EvasionConfig config;
   EXPECT_TRUE(CheckEvasionConfig("teb", config).ok());
@@ -84,6 +176,10 @@ TEST(EvasionTest, BadConfigIsNamed) {
   config.set_horizon_s(2.0);
   config.set_angular_samples(0);
   EXPECT_NE(CheckEvasionConfig("teb", config).message().find("angular_samples"),
+            std::string::npos);
+  config.set_angular_samples(11);
+  config.set_heading_samples(-1);
+  EXPECT_NE(CheckEvasionConfig("teb", config).message().find("heading_samples = -1"),
             std::string::npos);
 }
 
