@@ -233,7 +233,16 @@ proto::LocalPlannerConfig MpcDefaults() {
   return c;
 }
 
+proto::LocalPlannerConfig TebWithoutGuard() {
+  proto::LocalPlannerConfig c = TebDefaults();
+  c.mutable_teb()->mutable_evasion()->set_guard_plan(false);
+  return c;
+}
+
 BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, teb, TebDefaults())
+    ->Unit(benchmark::kMillisecond);
+// The same without the pedestrian guard (planning/local/common/evasion.h).
+BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, teb_without_guard, TebWithoutGuard())
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, mpc, MpcDefaults())
     ->Unit(benchmark::kMillisecond);

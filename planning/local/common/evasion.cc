@@ -37,21 +37,24 @@ struct Candidate {
 };
 
 // Worst clearance of the rollout of `candidate` from `pose`; stops early
-// once it cannot beat `floor`.
-// `dynamic`, if given, receives the worst clearance from the dynamic
-// obstacles alone that move at least config.guard_min_obstacle_speed_mps.
+// once it cannot beat `floor`. From everything (static points and
+// dynamic obstacles), or with `moving_only` from the dynamic obstacles
+// that move at least config.guard_min_obstacle_speed_mps alone (cheap: no
+// static search).
 double RolloutClearance(Pose2 pose, Twist velocity, const Candidate& candidate,
                         const RobotModel& robot, const LocalObstacleSet& obs,
                         const planning::EvasionConfig& config, double floor,
-                        double* dynamic = nullptr) {
+                        bool moving_only = false) {
   const double dt = config.step_s();
   const int steps = std::max(1, static_cast<int>(config.horizon_s() / dt + 0.5));
-  double worst = obs.Clearance(pose.position(), 0.0, robot.radius_m,
+  auto clearance = [&](double t) {
+    return moving_only
+               ? obs.DynamicClearance(pose.position(), t, robot.radius_m,
+                                      config.guard_min_obstacle_speed_mps())
+               : obs.Clearance(pose.position(), t, robot.radius_m,
                                config.horizon_s());
-  if (dynamic != nullptr) {
-    *dynamic = obs.DynamicClearance(pose.position(), 0.0, robot.radius_m,
-                                    config.guard_min_obstacle_speed_mps());
-  }
+  };
+  double worst = clearance(0.0);
   for (int k = 1; k <= steps && worst > floor; ++k) {
     const Twist command = candidate.CommandAt(pose, robot, config);
     velocity.v = Approach(velocity.v, command.v, robot.acc_lin_mps2 * dt);
@@ -59,13 +62,7 @@ double RolloutClearance(Pose2 pose, Twist velocity, const Candidate& candidate,
     pose.theta = WrapAngle(pose.theta + velocity.w * dt);
     pose.x += velocity.v * dt * std::cos(pose.theta);
     pose.y += velocity.v * dt * std::sin(pose.theta);
-    worst = std::min(worst, obs.Clearance(pose.position(), k * dt,
-                                          robot.radius_m, config.horizon_s()));
-    if (dynamic != nullptr) {
-      *dynamic = std::min(
-          *dynamic, obs.DynamicClearance(pose.position(), k * dt, robot.radius_m,
-                                         config.guard_min_obstacle_speed_mps()));
-    }
+    worst = std::min(worst, clearance(k * dt));
   }
   return worst;
 }
@@ -143,10 +140,12 @@ std::optional<Evasion> GuardCommand(const Pose2& pose, const Twist& velocity,
   // obstacle, and its worst clearance from everything.
   Candidate plan;
   plan.command = planned;
-  double dynamic = 0.0;
-  const double overall = RolloutClearance(pose, velocity, plan, robot,
-                                          obstacles, config, -1e9, &dynamic);
-  if (dynamic >= config.guard_clearance_m()) return std::nullopt;
+  const double moving =
+      RolloutClearance(pose, velocity, plan, robot, obstacles, config,
+                       config.guard_clearance_m(), /*moving_only=*/true);
+  if (moving > config.guard_clearance_m()) return std::nullopt;
+  const double overall =
+      RolloutClearance(pose, velocity, plan, robot, obstacles, config, -1e9);
   Evasion best;
   best.standing_clearance_m = RolloutClearance(
       pose, velocity, Candidate{}, robot, obstacles, config, -1e9);

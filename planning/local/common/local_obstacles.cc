@@ -99,7 +99,12 @@ int LocalObstacleSet::Nearest(const Vec2& q, double max_dist_m,
   int best = -1;
   double best_d = max_dist_m;
   ForEachNear(q, max_dist_m + max_radius_, [&](int i) {
-    const double d = (points_[i] - q).norm() - radii_[i];
+    // |p - q| - r < best_d, without a square root for the points that lose.
+    const double reach = best_d + radii_[i];
+    if (reach <= 0.0) return;
+    const double sq = (points_[i] - q).squaredNorm();
+    if (sq >= reach * reach) return;
+    const double d = std::sqrt(sq) - radii_[i];
     if (d < best_d) best_d = d, best = i;
   });
   if (surface_dist != nullptr) {
@@ -111,8 +116,9 @@ int LocalObstacleSet::Nearest(const Vec2& q, double max_dist_m,
 
 double LocalObstacleSet::Clearance(const Vec2& q, double t,
                                    double footprint_radius_m,
-                                   double prediction_horizon_s) const {
-  const double reach = footprint_radius_m + 1.0;
+                                   double prediction_horizon_s,
+                                   double static_reach_m) const {
+  const double reach = footprint_radius_m + static_reach_m;
   double d = reach;
   if (Nearest(q, reach, &d) < 0) d = reach;
   if (t <= prediction_horizon_s) {
