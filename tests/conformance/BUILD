@@ -80,8 +80,10 @@ cc_test(
     srcs = ["teb_mpc_conformance_test.cc"],
     deps = [
         ":local_planner_conformance",
+        "//planning/local:local_planner_registry",
         "//planning/local/mpc:mpc_planner",
         "//planning/local/teb:teb_planner",
+        "//planning/local/test_support:planner_scene",
         "//third_party:gtest_main",
     ],
 )

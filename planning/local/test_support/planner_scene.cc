@@ -281,5 +281,26 @@ absl::StatusOr<UnmappedBoxRun> DriveAroundUnmappedBox(LocalPlanner* planner,
   return run;
 }
 
+absl::StatusOr<OvertakingRun> OvertakenByPedestrian(LocalPlanner* planner,
+                                                    int max_steps) {
+  ASSIGN_OR_RETURN(PlannerScene scene, MakeScene(MakeEmptyGrid(160, 60, 0.1, true),
+                                                 {5.0, 3.0, 0.0}, {14.0, 3.0, 0.0}));
+  scene.obstacles = {{{0.8, 3.0}, {1.0, 0.0}, 0.3}};
+  scene.Rescan();
+  OvertakingRun run;
+  run.min_clearance_m = 1e9;
+  for (; run.steps < max_steps && Distance(scene.pose, scene.goal) > 0.3;
+       ++run.steps) {
+    ASSIGN_OR_RETURN(LocalPlanResult result, planner->Plan(scene.Input()));
+    run.evasive_calls += result.termination == PlanTermination::kEvasive;
+    scene.Step(result.command, 0.1);
+    const DynamicObstacle& o = scene.obstacles[0];
+    run.min_clearance_m = std::min(
+        run.min_clearance_m, (o.position - scene.pose.position()).norm() - o.radius - 0.3);
+  }
+  run.goal_distance_m = Distance(scene.pose, scene.goal);
+  return run;
+}
+
 }  // namespace test_support
 }  // namespace aio

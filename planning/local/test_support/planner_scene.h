@@ -85,6 +85,20 @@ struct UnmappedBoxRun {
 absl::StatusOr<UnmappedBoxRun> DriveAroundUnmappedBox(LocalPlanner* planner,
                                                       int max_steps = 600);
 
+// The "pedestrian from behind" check: a 16 x 6 m room, the robot driving
+// the straight path from (5, 3) to (14, 3) while a pedestrian (r 0.3 m)
+// walks the same line from (0.8, 3) at 1 m/s, more than three times the
+// robot's top speed, ignoring the robot. Closed loop, 0.1 s steps, until
+// within 0.3 m of the goal or max_steps.
+struct OvertakingRun {
+  double goal_distance_m = 0.0;  // at the end
+  double min_clearance_m = 0.0;  // footprint to the pedestrian, smallest
+  int evasive_calls = 0;         // termination kEvasive
+  int steps = 0;
+};
+absl::StatusOr<OvertakingRun> OvertakenByPedestrian(LocalPlanner* planner,
+                                                    int max_steps = 600);
+
 struct BenchmarkSceneOptions {
   // ROS map (YAML + PNG); empty = a synthetic 101x101 corridor grid.
   std::string map_yaml = "data/arena_eval/maps/eval_indoor/map.yaml";
