@@ -87,3 +87,15 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_test(
+    name = "learned_conformance_test",
+    srcs = ["learned_conformance_test.cc"],
+    deps = [
+        ":local_planner_conformance",
+        "//learning/planners/cadrl:cadrl_planner",
+        "//learning/planners/drl:drl_planner",
+        "//learning/planners/rlca:rlca_planner",
+        "//third_party:gtest_main",
+    ],
+)
