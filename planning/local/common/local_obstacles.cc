@@ -116,17 +116,13 @@ int LocalObstacleSet::Nearest(const Vec2& q, double max_dist_m,
 
 double LocalObstacleSet::Clearance(const Vec2& q, double t,
                                    double footprint_radius_m,
-                                   double prediction_horizon_s,
-                                   double static_reach_m) const {
-  const double reach = footprint_radius_m + static_reach_m;
+                                   double prediction_horizon_s) const {
+  const double reach = footprint_radius_m + 1.0;
   double d = reach;
   if (Nearest(q, reach, &d) < 0) d = reach;
-  if (t <= prediction_horizon_s) {
-    for (const DynamicObstacle& o : dynamic_) {
-      d = std::min(d, (o.position + t * o.velocity - q).norm() - o.radius);
-    }
-  }
-  return d - footprint_radius_m;
+  const double static_clearance = d - footprint_radius_m;
+  if (t > prediction_horizon_s) return static_clearance;
+  return std::min(static_clearance, DynamicClearance(q, t, footprint_radius_m));
 }
 
 double LocalObstacleSet::DynamicClearance(const Vec2& q, double t,

@@ -45,11 +45,9 @@ class LocalObstacleSet {
   // at q: from the static points, and from the dynamic obstacles at their
   // constant-velocity prediction for time t (seconds from now) while
   // t <= prediction_horizon_s. Static points farther than
-  // footprint_radius_m + static_reach_m are not searched (the static part
-  // is capped at static_reach_m: a smaller reach is faster).
+  // footprint_radius_m + 1 m are not searched (clearance capped there).
   double Clearance(const Vec2& q, double t, double footprint_radius_m,
-                   double prediction_horizon_s,
-                   double static_reach_m = 1.0) const;
+                   double prediction_horizon_s) const;
   // The same from the dynamic obstacles only (their predicted positions at
   // t) that move at least min_speed_mps; +infinity when there are none.
   double DynamicClearance(const Vec2& q, double t, double footprint_radius_m,
