@@ -115,6 +115,10 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
 
   auto layout = SampleEpisodeLayout(*ctx.map, spec, seed);
   if (!layout.ok()) return ErrorRow(row, layout.status());
+  row.start_x_m = layout->robot_start.x;
+  row.start_y_m = layout->robot_start.y;
+  row.goal_x_m = layout->goal.x();
+  row.goal_y_m = layout->goal.y();
   auto world = World::Create(spec, ctx.map->grid, *layout, seed);
   if (!world.ok()) return ErrorRow(row, world.status());
   auto planner = CreateLocalPlanner(planner_config, RobotModelFromSpec(spec.robot()));

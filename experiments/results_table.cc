@@ -14,7 +14,7 @@
 namespace aio {
 namespace {
 
-constexpr int kEpisodeColumns = 21;
+constexpr int kEpisodeColumns = 25;
 
 std::string Quote(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -55,6 +55,15 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
 double Median(std::vector<double> v) { return Percentile(std::move(v), 50.0); }
 
 std::string Num(double v) { return absl::StrFormat("%.4f", v); }
+// Empty for NaN (unknown).
+std::string NumOrEmpty(double v) { return std::isnan(v) ? "" : Num(v); }
+bool ParseNumOrEmpty(const std::string& field, double* v) {
+  if (field.empty()) {
+    *v = std::nan("");
+    return true;
+  }
+  return absl::SimpleAtod(field, v);
+}
 
 }  // namespace
 
@@ -125,7 +134,8 @@ std::string EpisodesCsvHeader() {
   return "planner,map,agents,world_index,episode,seed,outcome,collisions,"
          "path_length_m,travel_time_s,planner_calls,planner_ms_mean,"
          "planner_ms_p50,planner_ms_p95,iteration_ms_mean,iteration_ms_p50,"
-         "planner_usage,note,success,collision_free,static_collisions\n";
+         "planner_usage,note,success,collision_free,static_collisions,"
+         "start_x_m,start_y_m,goal_x_m,goal_y_m\n";
 }
 
 std::string EpisodeCsvLine(const EpisodeRow& r) {
@@ -137,7 +147,9 @@ std::string EpisodeCsvLine(const EpisodeRow& r) {
       Num(r.planner_ms_p95), ",", Num(r.iteration_ms_mean), ",",
       Num(r.iteration_ms_p50), ",", Quote(r.planner_usage), ",", Quote(r.note),
       ",", r.outcome == "success" ? 1 : 0, ",", r.collisions == 0 ? 1 : 0,
-      ",", r.static_collisions, "\n");
+      ",", r.static_collisions, ",", NumOrEmpty(r.start_x_m), ",",
+      NumOrEmpty(r.start_y_m), ",", NumOrEmpty(r.goal_x_m), ",",
+      NumOrEmpty(r.goal_y_m), "\n");
 }
 
 std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
@@ -206,6 +218,10 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     if (!absl::SimpleAtod(f[13], &r.planner_ms_p95)) return bad("planner_ms_p95");
     if (!absl::SimpleAtod(f[14], &r.iteration_ms_mean)) return bad("iteration_ms_mean");
     if (!absl::SimpleAtod(f[15], &r.iteration_ms_p50)) return bad("iteration_ms_p50");
+    if (!ParseNumOrEmpty(f[21], &r.start_x_m)) return bad("start_x_m");
+    if (!ParseNumOrEmpty(f[22], &r.start_y_m)) return bad("start_y_m");
+    if (!ParseNumOrEmpty(f[23], &r.goal_x_m)) return bad("goal_x_m");
+    if (!ParseNumOrEmpty(f[24], &r.goal_y_m)) return bad("goal_y_m");
     rows.push_back(std::move(r));
   }
   return rows;

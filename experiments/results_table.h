@@ -6,6 +6,7 @@
 // run on different machines merge by concatenating their episodes.csv and
 // summarizing again (SummarizeEpisodes).
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct EpisodeRow {
   // (a fixed planner is 1.0 of itself; switches record their choices).
   std::string planner_usage;
   std::string note;  // error text, when outcome == error
+  // The episode's robot start and goal (map frame, m); NaN (an empty CSV
+  // field) when the layout could not be sampled.
+  double start_x_m = std::nan("");
+  double start_y_m = std::nan("");
+  double goal_x_m = std::nan("");
+  double goal_y_m = std::nan("");
 };
 
 struct SummaryRow {

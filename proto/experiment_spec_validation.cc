@@ -113,6 +113,8 @@ absl::Status ValidateExperimentSpec(const proto::ExperimentSpec& spec,
   }
   c.Positive("timing.episode_time_limit_s", t.episode_time_limit_s());
   c.Positive("episode.goal_radius_m", spec.episode().goal_radius_m());
+  c.InRange("episode.collision_scan_range_m",
+            spec.episode().collision_scan_range_m(), 0.0, l.range_max_m());
   c.InRange("episodes", spec.episodes(), 1, 10000000);
   c.InRange("threads", spec.threads(), 0, 1024);
   c.NonNegative("variation.pedestrian_start_jitter_m",

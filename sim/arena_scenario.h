@@ -42,9 +42,11 @@ struct ArenaScenario {
   Vec2 robot_position = Vec2::Zero();
   Vec2 robot_goal = Vec2::Zero();
   std::vector<ArenaAgent> agents;
-  // Not in the file: ArenaScenarioSpec.pedestrian_radius_m, set by
-  // BuildWorldMap.
+  // Not in the file: from ArenaScenarioSpec, set by BuildWorldMap.
   double pedestrian_radius_m = 0.3;
+  // ArenaScenarioSpec.sample_start_goal: ignore robot_position/robot_goal and
+  // draw them per episode (see episode_layout.h).
+  bool sample_start_goal = false;
 };
 
 absl::StatusOr<ArenaScenario> LoadArenaScenario(const std::string& json_path,

@@ -48,26 +48,17 @@ bool SegmentClear(const DistanceField& field, const Vec2& a, const Vec2& b,
   return true;
 }
 
-EpisodeLayout ScenarioLayout(const ArenaScenario& s,
-                             const proto::ExperimentSpec& spec,
-                             const FreeSpace& space, std::mt19937_64* rng) {
+// The scenario's pedestrians, varied per VariationSpec.
+std::vector<ObstacleLayout> ScenarioPedestrians(
+    const ArenaScenario& s, const proto::ExperimentSpec& spec,
+    const FreeSpace& space, std::mt19937_64* rng) {
   const proto::VariationSpec& var = spec.variation();
   const int attempts = spec.episode().max_sampling_attempts();
-  EpisodeLayout layout;
-  layout.goal = s.robot_goal;
-  const Vec2 start =
-      JitterInFreeSpace(s.robot_position, var.robot_start_jitter_m(),
-                        spec.robot().radius_m(), attempts, space.field(), rng);
-  const Vec2 to_goal = s.robot_goal - start;
-  std::uniform_real_distribution<double> heading(
-      -var.robot_heading_jitter_rad(), var.robot_heading_jitter_rad());
-  layout.robot_start =
-      Pose2{start.x(), start.y(),
-            WrapAngle(std::atan2(to_goal.y(), to_goal.x()) + heading(*rng))};
   std::uniform_real_distribution<double> speed(
       -var.pedestrian_speed_jitter_frac(), var.pedestrian_speed_jitter_frac());
   std::uniform_real_distribution<double> delay(
       0.0, var.pedestrian_start_delay_max_s());
+  std::vector<ObstacleLayout> pedestrians;
   for (const ArenaAgent& a : s.agents) {
     ObstacleLayout o;
     o.radius_m = s.pedestrian_radius_m;
@@ -82,8 +73,61 @@ EpisodeLayout ScenarioLayout(const ArenaScenario& s,
     o.force_factor_obstacle = a.force_factor_obstacle;
     o.force_factor_social = a.force_factor_social;
     o.force_factor_robot = a.force_factor_robot;
-    layout.obstacles.push_back(std::move(o));
+    pedestrians.push_back(std::move(o));
   }
+  return pedestrians;
+}
+
+// True if some pedestrian starts closer to p than
+// episode.start_clearance_m + robot radius + its radius.
+bool NearAPedestrian(const Vec2& p, const std::vector<ObstacleLayout>& peds,
+                     const proto::ExperimentSpec& spec) {
+  for (const ObstacleLayout& o : peds) {
+    const double keep_out = spec.episode().start_clearance_m() +
+                            spec.robot().radius_m() + o.radius_m;
+    if ((o.position - p).norm() < keep_out) return true;
+  }
+  return false;
+}
+
+absl::StatusOr<EpisodeLayout> ScenarioLayout(const ArenaScenario& s,
+                                             const proto::ExperimentSpec& spec,
+                                             const FreeSpace& space,
+                                             std::mt19937_64* rng) {
+  EpisodeLayout layout;
+  if (s.sample_start_goal) {
+    // Pedestrians first, then a start/goal pair clear of their starts.
+    layout.obstacles = ScenarioPedestrians(s, spec, space, rng);
+    const int attempts = spec.episode().max_sampling_attempts();
+    for (int i = 0; i < attempts; ++i) {
+      ASSIGN_OR_RETURN(const StartGoal sg,
+                       SampleStartGoal(space, spec.episode(),
+                                       spec.robot().radius_m(), rng));
+      if (NearAPedestrian(sg.start.position(), layout.obstacles, spec) ||
+          NearAPedestrian(sg.goal, layout.obstacles, spec)) {
+        continue;
+      }
+      layout.robot_start = sg.start;
+      layout.goal = sg.goal;
+      return layout;
+    }
+    return absl::FailedPreconditionError(absl::StrCat(
+        s.name, ": no sampled start/goal pair clear of the pedestrians' starts"
+        " by episode.start_clearance_m = ", spec.episode().start_clearance_m(),
+        " m after episode.max_sampling_attempts = ", attempts, " pairs"));
+  }
+  const proto::VariationSpec& var = spec.variation();
+  layout.goal = s.robot_goal;
+  const Vec2 start = JitterInFreeSpace(
+      s.robot_position, var.robot_start_jitter_m(), spec.robot().radius_m(),
+      spec.episode().max_sampling_attempts(), space.field(), rng);
+  const Vec2 to_goal = s.robot_goal - start;
+  std::uniform_real_distribution<double> heading(
+      -var.robot_heading_jitter_rad(), var.robot_heading_jitter_rad());
+  layout.robot_start =
+      Pose2{start.x(), start.y(),
+            WrapAngle(std::atan2(to_goal.y(), to_goal.x()) + heading(*rng))};
+  layout.obstacles = ScenarioPedestrians(s, spec, space, rng);
   return layout;
 }
 

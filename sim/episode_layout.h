@@ -8,7 +8,11 @@
 // and start delay); jittered positions that would put a disc into a wall are
 // redrawn (up to episode.max_sampling_attempts, then the scenario's own
 // position is kept). Pedestrians use the SOCIAL_FORCE model with the
-// scenario's force factors.
+// scenario's force factors. With ArenaScenarioSpec.sample_start_goal the
+// file's robot start/goal are replaced by a SampleStartGoal pair (uniform
+// heading) whose start and goal are both at least episode.start_clearance_m
+// + both radii from every pedestrian's start (FailedPrecondition after
+// episode.max_sampling_attempts pairs).
 // Generated / ROS maps: start and goal from SampleStartGoal, then
 // obstacles.count discs in the robot's free component, at least
 // episode.start_clearance_m + both radii from start and goal, with

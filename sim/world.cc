@@ -155,6 +155,7 @@ absl::Status World::Reset(const EpisodeLayout& layout, uint64_t episode_seed) {
   in_collision_ = status_.ok() && data_->ncon > 0;
   in_static_collision_ = status_.ok() && TouchesWall();
   if (status_.ok()) UpdateScan();
+  if (status_.ok() && ScanWithinCollisionRange()) in_collision_ = true;
   return status_;
 }
 
@@ -279,8 +280,23 @@ void World::StepPhysicsOnly(const Twist& command) {
 }
 
 void World::Step(const Twist& command) {
-  StepPhysicsOnly(command);
-  if (status_.ok()) UpdateScan();
+  const bool was_in_collision = in_collision_;
+  StepPhysicsOnly(command);  // counts contacts
+  if (!status_.ok()) return;
+  UpdateScan();
+  if (!in_collision_ && ScanWithinCollisionRange()) {
+    in_collision_ = true;
+    if (!was_in_collision) ++collision_count_;
+  }
+}
+
+bool World::ScanWithinCollisionRange() const {
+  const double range = spec_.episode().collision_scan_range_m();
+  if (range <= 0.0) return false;
+  for (const double r : scan_.ranges) {
+    if (r <= range) return true;
+  }
+  return false;
 }
 
 void World::UpdateScan() {

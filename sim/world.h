@@ -20,7 +20,9 @@
 // Step(): one control period = obstacle motion, control_period_s /
 // physics_dt_s physics substeps, collision bookkeeping, one lidar scan.
 // in_collision(): the robot touched a wall or obstacle during the last
-// control step; collision_count(): rising edges of that.
+// control step, or (episode.collision_scan_range_m > 0) the scan after it
+// read a range within that distance; collision_count(): rising edges of
+// that. StepPhysicsOnly counts contacts only.
 //
 // MuJoCo errors and warnings (e.g. instability) make status() non-OK; from
 // then on Step() does nothing until Reset(). Deterministic: the same spec,
@@ -102,6 +104,8 @@ class World {
   // Runs the substeps; false if a MuJoCo error jumped back.
   bool RunSubsteps(MujocoGuard* guard, double v, double w);
   absl::Status CheckMujocoWarnings(const MujocoGuard& guard) const;
+  // Some beam of the current scan reads <= episode.collision_scan_range_m.
+  bool ScanWithinCollisionRange() const;
   // Fills the wall slots with the boxes near the robot's current position.
   void AssignWallSlots();
 

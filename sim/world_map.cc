@@ -53,6 +53,7 @@ absl::StatusOr<WorldMap> BuildFromSource(const proto::WorldSpec& spec,
                                          spec.arena_scenario().maps_dir()));
       map.name = s.map_name;
       s.pedestrian_radius_m = spec.arena_scenario().pedestrian_radius_m();
+      s.sample_start_goal = spec.arena_scenario().sample_start_goal();
       ASSIGN_OR_RETURN(map.grid, LoadRosMap(s.map_yaml_path));
       map.scenario = std::move(s);
       return map;

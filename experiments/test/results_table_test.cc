@@ -54,6 +54,10 @@ TEST(EpisodesCsvTest, RoundTripsThroughText) {
   std::vector<EpisodeRow> rows = {Row("dwa", "success", 0, 10.5, 0.1),
                                   Row("teb", "timeout", 3, 1.25, 0.7)};
   rows[1].seed = 18446744073709551615ull;
+  rows[0].start_x_m = 2.5;
+  rows[0].start_y_m = -1.25;
+  rows[0].goal_x_m = 20.0;
+  rows[0].goal_y_m = 7.5;  // rows[1]: unknown (NaN)
   const std::string csv = EpisodesToCsv(rows);
   auto back = ParseEpisodesCsv(csv, "episodes.csv");
   ASSERT_TRUE(back.ok()) << back.status();
@@ -63,6 +67,11 @@ TEST(EpisodesCsvTest, RoundTripsThroughText) {
   EXPECT_EQ((*back)[1].collisions, 3);
   EXPECT_DOUBLE_EQ((*back)[0].path_length_m, 10.5);
   EXPECT_EQ((*back)[0].note, rows[0].note);
+  EXPECT_DOUBLE_EQ((*back)[0].start_x_m, 2.5);
+  EXPECT_DOUBLE_EQ((*back)[0].start_y_m, -1.25);
+  EXPECT_DOUBLE_EQ((*back)[0].goal_x_m, 20.0);
+  EXPECT_DOUBLE_EQ((*back)[0].goal_y_m, 7.5);
+  EXPECT_TRUE(std::isnan((*back)[1].goal_x_m));
   // Merging shards = concatenating rows, then summarizing.
   EXPECT_EQ(SummarizeEpisodes(*back).size(), 2u);
 }

@@ -67,6 +67,49 @@ TEST(EpisodeLayoutTest, ScenarioVariesWithinBoundsPerSeed) {
   }
 }
 
+TEST(EpisodeLayoutTest, SampledStartGoalReplacesTheFilesPair) {
+  proto::ExperimentSpec spec;
+  spec.mutable_episode()->set_min_start_goal_distance_m(1.0);
+  proto::WorldSpec ws;
+  ws.mutable_arena_scenario()->set_json_path(
+      "data/arena_eval/scenarios/eval_indoor_obs10.json");
+  ws.mutable_arena_scenario()->set_sample_start_goal(true);
+  auto built = BuildWorldMap(ws, spec, 1);
+  ASSERT_TRUE(built.ok()) << built.status();
+  const WorldMap& map = *built;
+  const ArenaScenario& s = *map.scenario;
+  const FreeSpace space(map.grid, spec.robot().radius_m());
+  const double keep_out = spec.episode().start_clearance_m() +
+                          spec.robot().radius_m() + s.pedestrian_radius_m;
+  double total_distance = 0.0;
+  const int kEpisodes = 40;
+  for (int seed = 0; seed < kEpisodes; ++seed) {
+    auto l = SampleEpisodeLayout(map, spec, seed);
+    ASSERT_TRUE(l.ok()) << l.status();
+    const Vec2 start = l->robot_start.position();
+    EXPECT_NE(start, s.robot_position);
+    EXPECT_NE(l->goal, s.robot_goal);
+    EXPECT_GE((l->goal - start).norm(), 1.0);
+    EXPECT_GE(space.field().Clearance(start), 0.6 - 1e-9);
+    EXPECT_GE(space.field().Clearance(l->goal), 0.6 - 1e-9);
+    EXPECT_TRUE(space.Connected(start, l->goal));
+    ASSERT_EQ(l->obstacles.size(), s.agents.size());
+    for (const ObstacleLayout& o : l->obstacles) {
+      EXPECT_GE((o.position - start).norm(), keep_out);
+      EXPECT_GE((o.position - l->goal).norm(), keep_out);
+      EXPECT_EQ(o.motion_model, proto::SOCIAL_FORCE);
+    }
+    total_distance += (l->goal - start).norm();
+    auto again = SampleEpisodeLayout(map, spec, seed);
+    ASSERT_TRUE(again.ok());
+    EXPECT_TRUE(SameLayout(*l, *again));
+  }
+  // Uniform pairs on the ~30 m map: much shorter on average than the
+  // file's 30.5 m pair.
+  EXPECT_GT(total_distance / kEpisodes, 6.0);
+  EXPECT_LT(total_distance / kEpisodes, 20.0);
+}
+
 TEST(EpisodeLayoutTest, GeneratedMapsGetStartGoalAndObstacles) {
   proto::ExperimentSpec spec;
   spec.mutable_obstacles()->set_count(8);

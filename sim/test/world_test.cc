@@ -196,6 +196,58 @@ TEST_F(WorldTest, CollisionsAreCountedOnRisingEdges) {
   EXPECT_TRUE(w.status().ok()) << w.status();
 }
 
+// Driving at a wall at x = 4: with episode.collision_scan_range_m the
+// collision is counted when the scan first reads within range, before any
+// contact; without it only at contact.
+double XAtFirstCollision(proto::ExperimentSpec spec, double scan_range_m) {
+  spec.mutable_episode()->set_collision_scan_range_m(scan_range_m);
+  std::vector<std::string> rows(40,
+                                std::string(40, '.') + std::string(10, '#'));
+  const OccupancyGrid map = GridFromAscii(rows, 0.1);
+  auto world = World::Create(spec, map, StartAt(3.0, 2.0, 0.0), 1);
+  EXPECT_TRUE(world.ok()) << world.status();
+  World& w = **world;
+  for (int i = 0; i < 100 && w.collision_count() == 0; ++i) w.Step({0.3, 0.0});
+  EXPECT_EQ(w.collision_count(), 1);
+  const double x = w.robot_pose().x;
+  for (int i = 0; i < 20; ++i) w.Step({0.3, 0.0});  // pushing on: still one
+  EXPECT_EQ(w.collision_count(), 1);
+  EXPECT_EQ(w.static_collision_count(), 1);  // it reached the wall
+  return x;
+}
+
+TEST_F(WorldTest, ScanRangeCountsNearMissesAsCollisions) {
+  const double contact_x = XAtFirstCollision(spec_, 0.0);
+  const double scan_x = XAtFirstCollision(spec_, 0.355);
+  EXPECT_NEAR(contact_x, 4.0 - 0.3, 0.05);
+  // Counted at the end of the first control step (0.03 m at 0.3 m/s) that
+  // ends within 0.355 m of the wall, before contact.
+  EXPECT_GE(scan_x, 4.0 - 0.355 - 1e-6);
+  EXPECT_LE(scan_x, 4.0 - 0.355 + 0.035);
+  EXPECT_LT(scan_x, contact_x - 0.01);
+}
+
+TEST_F(WorldTest, ScanRangeNearMissWithoutContactIsOneCollision) {
+  // Stop 0.33 m from the wall (inside the 0.355 m scan range, no contact),
+  // back off, come back: two collisions, no wall contact.
+  spec_.mutable_episode()->set_collision_scan_range_m(0.355);
+  std::vector<std::string> rows(40,
+                                std::string(40, '.') + std::string(10, '#'));
+  const OccupancyGrid map = GridFromAscii(rows, 0.1);
+  auto world = World::Create(spec_, map, StartAt(3.0, 2.0, 0.0), 1);
+  ASSERT_TRUE(world.ok());
+  World& w = **world;
+  while (w.collision_count() == 0 && w.time_s() < 10.0) w.Step({0.3, 0.0});
+  for (int i = 0; i < 10; ++i) w.Step({0.0, 0.0});
+  EXPECT_TRUE(w.in_collision());
+  EXPECT_LT(w.robot_pose().x, 4.0 - 0.3 - 0.005);  // no contact
+  for (int i = 0; i < 20; ++i) w.Step({-0.15, 0.0});
+  EXPECT_FALSE(w.in_collision());
+  while (w.collision_count() == 1 && w.time_s() < 30.0) w.Step({0.3, 0.0});
+  EXPECT_EQ(w.collision_count(), 2);
+  EXPECT_EQ(w.static_collision_count(), 0);
+}
+
 TEST_F(WorldTest, PedestrianContactCountsAsCollision) {
   const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
   const EpisodeLayout layout = RobotAndPedestrian(Vec2(7.0, 5.0), Vec2(2.0, 5.0));
