@@ -68,6 +68,13 @@ PLANNERS = [
     "//learning/planners/cadrl:cadrl_planner",
 ]
 
+# The shipped specs, for tests that check they load.
+filegroup(
+    name = "specs",
+    srcs = glob(["specs/*.textproto"]),
+    visibility = ["//tests:__subpackages__"],
+)
+
 cc_binary(
     name = "run",
     srcs = ["run_main.cc"],

@@ -15,3 +15,30 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_test(
+    name = "shipped_specs_test",
+    srcs = ["shipped_specs_test.cc"],
+    data = [
+        "//data:arena_eval",
+        "//experiments:specs",
+    ],
+    deps = [
+        "//learning/planners/cadrl:cadrl_planner",
+        "//learning/planners/drl:drl_planner",
+        "//learning/planners/rlca:rlca_planner",
+        "//planning/local:local_planner_registry",
+        "//planning/local/dwa:dwa_planner",
+        "//planning/local/mpc:mpc_planner",
+        "//planning/local/straight_line:straight_line_planner",
+        "//planning/local/teb:teb_planner",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:experiment_spec_validation",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
+        "//sim:episode_layout",
+        "//sim:world_map",
+        "//third_party:absl",
+        "//third_party:gtest_main",
+    ],
+)

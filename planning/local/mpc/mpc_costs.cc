@@ -130,8 +130,12 @@ void MpcStateCost::ObstacleResiduals(int i, const Vec2& p,
     clearance = surface - t_.footprint_radius;
   }
   double slope;
+  const double want_static =
+      t_.static_min_obstacle_dist_m >= 0.0
+          ? t_.static_min_obstacle_dist_m + c.penalty_epsilon_m()
+          : want;
   const double sw = std::sqrt(c.weight_obstacle());
-  r->push_back(sw * Shortfall(clearance, want, &slope));
+  r->push_back(sw * Shortfall(clearance, want_static, &slope));
   g->push_back(sw * slope * dir);
   const double si = std::sqrt(c.weight_inflation());
   r->push_back(si * Shortfall(clearance, c.inflation_dist_m(), &slope));

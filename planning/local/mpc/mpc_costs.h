@@ -53,6 +53,9 @@ struct StateTerms {
   Vec2 goal = Vec2::Zero();                     // MINIMUM_TIME target
   double s0 = 0.0;     // QUADRATIC: arc length where the reference starts
   double v_ref = 0.0;  // QUADRATIC: reference speed
+  // >= 0: replaces config.min_obstacle_dist_m for the static obstacles
+  // (squeezing through a narrow gap); dynamic ones keep the configured one.
+  double static_min_obstacle_dist_m = -1.0;
 };
 
 class MpcStateCost : public ceres::CostFunction {

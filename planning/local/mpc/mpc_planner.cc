@@ -35,6 +35,8 @@ absl::Status Validate(const MpcConfig& c) {
       {"weight_smooth_w", c.weight_smooth_w()},
       {"weight_acc_limit", c.weight_acc_limit()},
       {"min_obstacle_dist_m", c.min_obstacle_dist_m()},
+      {"squeeze_min_obstacle_dist_m", c.squeeze_min_obstacle_dist_m()},
+      {"stuck_time_s", c.stuck_time_s()},
       {"penalty_epsilon_m", c.penalty_epsilon_m()},
       {"weight_obstacle", c.weight_obstacle()},
       {"weight_inflation", c.weight_inflation()},
@@ -161,13 +163,15 @@ std::vector<double> MpcPlanner::InitialControls(const LocalPlanInput& input,
 }
 
 mpc::StateTerms MpcPlanner::Terms(const LocalPlanInput& input,
-                                  const PathWindow& path) const {
+                                  const PathWindow& path,
+                                  double static_min_obstacle_dist_m) const {
   mpc::StateTerms t;
   t.start = input.pose;
   t.steps = config_.horizon_steps();
   t.dt = config_.step_dt_s();
   t.footprint_radius = robot().radius_m;
   t.config = config_;
+  t.static_min_obstacle_dist_m = static_min_obstacle_dist_m;
   t.obstacles = &obstacles_;
   t.path = &path;
   t.goal = path.end();
@@ -217,7 +221,8 @@ LocalPlanResult MpcPlanner::Stop(const LocalPlanInput& input) const {
 
 MpcPlanner::Solution MpcPlanner::Solve(const LocalPlanInput& input,
                                        const PathWindow& path,
-                                       std::vector<double> initial) const {
+                                       std::vector<double> initial,
+                                       double static_min_obstacle_dist_m) const {
   const int n = config_.horizon_steps();
   const double dt = config_.step_dt_s();
   Solution out;
@@ -236,7 +241,8 @@ MpcPlanner::Solution MpcPlanner::Solve(const LocalPlanInput& input,
     problem.SetParameterLowerBound(blocks[k], 1, -robot().w_max_radps);
     problem.SetParameterUpperBound(blocks[k], 1, robot().w_max_radps);
   }
-  const mpc::StateTerms terms = Terms(input, path);
+  const mpc::StateTerms terms =
+      Terms(input, path, static_min_obstacle_dist_m);
   problem.AddResidualBlock(new mpc::MpcStateCost(terms), nullptr, blocks);
   const double v_ref = path.length() - terms.s0 > 1e-3 ? terms.v_ref : 0.0;
   for (int k = 0; k < n; ++k) {
@@ -267,7 +273,7 @@ MpcPlanner::Solution MpcPlanner::Solve(const LocalPlanInput& input,
 }
 
 bool MpcPlanner::Stalled(const LocalPlanInput& input, const PathWindow& path,
-                         const Solution& s) const {
+                         const Solution& s, double factor) const {
   if (config_.stall_progress_m() <= 0.0 || s.failed) return false;
   const int n = config_.horizon_steps();
   std::vector<const double*> blocks(n);
@@ -278,8 +284,8 @@ bool MpcPlanner::Stalled(const LocalPlanInput& input, const PathWindow& path,
   double s0, s1;
   path.Closest(input.pose.position(), &tangent, &s0);
   path.Closest(roll.states.back().position(), &tangent, &s1);
-  return s1 - s0 <
-         std::min(config_.stall_progress_m(), 0.5 * (path.length() - s0));
+  return s1 - s0 < std::min(factor * config_.stall_progress_m(),
+                            0.5 * (path.length() - s0));
 }
 
 bool MpcPlanner::DetourPoint(const LocalPlanInput& input,
@@ -322,8 +328,25 @@ PathWindow MpcPlanner::Route(const LocalPlanInput& input) {
                     config_.max_lookahead_dist_m());
 }
 
+bool MpcPlanner::Stuck(const LocalPlanInput& input) {
+  const Vec2 p = input.pose.position();
+  if (checkpoint_time_s_ < 0.0 || input.time_s < checkpoint_time_s_ ||
+      (p - checkpoint_).norm() >= config_.stall_progress_m()) {
+    checkpoint_ = p;
+    checkpoint_time_s_ = input.time_s;
+    return false;
+  }
+  return config_.stall_progress_m() > 0.0 &&
+         input.time_s - checkpoint_time_s_ >= config_.stuck_time_s();
+}
+
 void MpcPlanner::BreakSymmetry(const LocalPlanInput& input,
-                               const PathWindow& path, Solution* best) {
+                               const PathWindow& path, bool stuck,
+                               Solution* best) {
+  if (stuck) {
+    Squeeze(input, path, best);
+    return;
+  }
   if (!Stalled(input, path, *best)) return;
   std::optional<Solution> chosen;
   for (double side : {1.0, -1.0}) {
@@ -344,9 +367,25 @@ void MpcPlanner::BreakSymmetry(const LocalPlanInput& input,
     path.Closest(q, &tangent, &s0);
     detour_direction_ = tangent;
   }
-  if (!chosen) return;
+  if (!chosen) {
+    Squeeze(input, path, best);
+    return;
+  }
   chosen->iterations = best->iterations;
   *best = std::move(*chosen);
+}
+
+void MpcPlanner::Squeeze(const LocalPlanInput& input, const PathWindow& path,
+                         Solution* best) const {
+  const double squeezed = config_.squeeze_min_obstacle_dist_m();
+  if (squeezed >= config_.min_obstacle_dist_m()) return;
+  Solution c = Solve(input, path, PurePursuit(input, path), squeezed);
+  best->iterations += c.iterations;
+  // Twice the stall threshold: edging closer to a wall without a gap in it
+  // is not progress.
+  if (c.failed || Stalled(input, path, c, 2.0)) return;
+  c.iterations = best->iterations;
+  *best = std::move(c);
 }
 
 LocalPlanResult MpcPlanner::DoPlan(const LocalPlanInput& input) {
@@ -365,7 +404,7 @@ LocalPlanResult MpcPlanner::DoPlan(const LocalPlanInput& input) {
   last_call_s_ = input.time_s;
   const int n = config_.horizon_steps();
   Solution best = Solve(input, path, InitialControls(input, path));
-  BreakSymmetry(input, path, &best);
+  BreakSymmetry(input, path, Stuck(input), &best);
   std::vector<const double*> blocks(n);
   for (int k = 0; k < n; ++k) blocks[k] = &best.controls[2 * k];
   mpc::Rollout roll;

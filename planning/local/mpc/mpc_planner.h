@@ -42,6 +42,7 @@ class MpcPlanner : public LocalPlanner {
     controls_.clear();
     detour_.reset();
     reference_lead_m_ = 0.0;
+    checkpoint_time_s_ = -1.0;
   }
 
  private:
@@ -63,22 +64,34 @@ class MpcPlanner : public LocalPlanner {
                                       const PathWindow& path) const;
   std::vector<double> PurePursuit(const LocalPlanInput& input,
                                   const PathWindow& path) const;
-  // Solves from `initial` (clamped into the bounds).
+  // Solves from `initial` (clamped into the bounds);
+  // static_min_obstacle_dist_m >= 0 replaces min_obstacle_dist_m for the
+  // static obstacles.
   Solution Solve(const LocalPlanInput& input, const PathWindow& path,
-                 std::vector<double> initial) const;
+                 std::vector<double> initial,
+                 double static_min_obstacle_dist_m = -1.0) const;
   // The path to follow: the global path, or the detour while one is on.
   PathWindow Route(const LocalPlanInput& input);
   // When `best` stalls, solves along detours on either side and keeps the
-  // cheaper (and the detour) in `best`.
+  // cheaper (and the detour) in `best`; without a detour, tries squeezing
+  // (MpcConfig.squeeze_min_obstacle_dist_m).
   void BreakSymmetry(const LocalPlanInput& input, const PathWindow& path,
-                     Solution* best);
+                     bool stuck, Solution* best);
+  // Updates the checkpoint; true if the robot is stuck (see stuck_time_s).
+  bool Stuck(const LocalPlanInput& input);
+  // Re-solves `best` with squeeze_min_obstacle_dist_m; kept if it advances
+  // at least 2 * stall_progress_m.
+  void Squeeze(const LocalPlanInput& input, const PathWindow& path,
+               Solution* best) const;
+  // The solution advances less than factor * stall_progress_m along the
+  // path (or half the rest of it).
   bool Stalled(const LocalPlanInput& input, const PathWindow& path,
-               const Solution& s) const;
+               const Solution& s, double factor = 1.0) const;
   // A free point beside the path ahead of the robot on `side` (+1 left).
   bool DetourPoint(const LocalPlanInput& input, const PathWindow& path,
                    double side, Vec2* q) const;
-  mpc::StateTerms Terms(const LocalPlanInput& input,
-                        const PathWindow& path) const;
+  mpc::StateTerms Terms(const LocalPlanInput& input, const PathWindow& path,
+                        double static_min_obstacle_dist_m) const;
   bool Feasible(const mpc::Rollout& roll, const Costmap& costmap) const;
   LocalPlanResult Stop(const LocalPlanInput& input) const;
 
@@ -92,6 +105,10 @@ class MpcPlanner : public LocalPlanner {
   Vec2 detour_start_ = Vec2::Zero();       // robot when it was made
   double reference_lead_m_ = 0.0;  // QUADRATIC reference ahead of the robot
   double last_call_s_ = -1.0;
+  // Where the robot was when it last had moved stall_progress_m (for
+  // stuck_time_s); time < 0: not yet set.
+  Vec2 checkpoint_ = Vec2::Zero();
+  double checkpoint_time_s_ = -1.0;
 };
 
 }  // namespace aio

@@ -139,6 +139,49 @@ TEST_P(MpcObjectiveTest, ReachesGoalAroundABlock) {
   EXPECT_GT(min_clearance, 0.05);
 }
 
+// A 0.9 m gap in a wall across the path: narrower than the footprint plus
+// twice min_obstacle_dist_m (1.2 m). The solutions stall in front of it;
+// squeezing (static clearance cut to squeeze_min_obstacle_dist_m) gets the
+// robot through without touching the wall; without squeezing it stays.
+struct GapRun {
+  double goal_distance_m = 0.0;
+  double min_clearance_m = 1e9;
+};
+GapRun DriveThroughNarrowGap(const proto::LocalPlannerConfig& config) {
+  OccupancyGrid grid = MakeEmptyGrid(80, 60, 0.1, true);
+  AddBox(3.5, 0.0, 3.8, 2.55, &grid);
+  AddBox(3.5, 3.45, 3.8, 6.0, &grid);
+  PlannerScene scene = Scene(grid, {1.0, 3.0, 0.0}, {6.5, 3.0, 0.0});
+  auto planner = MakeMpc(config);
+  GapRun run;
+  for (int step = 0; step < 600 && Distance(scene.pose, scene.goal) > 0.2;
+       ++step) {
+    auto result = planner->Plan(scene.Input());
+    EXPECT_TRUE(result.ok());
+    if (!result.ok()) break;
+    scene.Step(result->command, 0.1);
+    run.min_clearance_m =
+        std::min(run.min_clearance_m,
+                 scene.costmap->DistanceAt(scene.pose.x, scene.pose.y) - 0.3);
+  }
+  run.goal_distance_m = Distance(scene.pose, scene.goal);
+  return run;
+}
+
+TEST_P(MpcObjectiveTest, SqueezesThroughAGapNarrowerThanItsClearance) {
+  const GapRun squeezed = DriveThroughNarrowGap(Config(GetParam()));
+  EXPECT_LE(squeezed.goal_distance_m, 0.2);
+  EXPECT_GT(squeezed.min_clearance_m, 0.0);
+}
+
+TEST(MpcPlannerTest, MinimumTimeStallsInFrontOfTheGapWithoutSqueezing) {
+  // (QUADRATIC's tracking pull gets it through on its own.)
+  proto::LocalPlannerConfig no_squeeze = Config(MpcConfig::MINIMUM_TIME);
+  no_squeeze.mutable_mpc()->set_squeeze_min_obstacle_dist_m(
+      no_squeeze.mpc().min_obstacle_dist_m());
+  EXPECT_GT(DriveThroughNarrowGap(no_squeeze).goal_distance_m, 2.5);
+}
+
 TEST_P(MpcObjectiveTest, AvoidsACrossingDisc) {
   PlannerScene scene =
       Scene(MakeEmptyGrid(80, 80, 0.1, true), {1.0, 4.0, 0.0}, {7.0, 4.0, 0.0});
