@@ -36,6 +36,8 @@ struct DynamicObstacle {
   Vec2 position = Vec2::Zero();  // m, world frame
   Vec2 velocity = Vec2::Zero();  // m/s, world frame
   double radius = 0.3;           // m
+  // m/s^2, world frame, over the last control period; zero when unknown.
+  Vec2 acceleration = Vec2::Zero();
 };
 
 using Path2 = std::vector<Pose2>;

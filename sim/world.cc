@@ -137,6 +137,7 @@ absl::Status World::Reset(const EpisodeLayout& layout, uint64_t episode_seed) {
   data_->qpos[qpos_adr_[1]] = layout.robot_start.y;
   data_->qpos[qpos_adr_[2]] = layout.robot_start.theta;
   motion_.Reset(layout.obstacles);
+  previous_velocities_ = motion_.velocities();
   for (size_t k = 0; k < obstacle_geom_.size(); ++k) {
     mjtNum* p = &model_->geom_pos[3 * obstacle_geom_[k]];
     p[0] = motion_.positions()[k].x();
@@ -255,6 +256,7 @@ void World::StepPhysicsOnly(const Twist& command) {
   const double w = std::clamp(command.w, -r.w_max_radps(), r.w_max_radps());
   const Vec2 start = robot_pose().position();
   previous_positions_ = motion_.positions();
+  previous_velocities_ = motion_.velocities();
   motion_.Advance(control_period_s_, time_s(), start, &rng_);
   AssignWallSlots();
   touched_ = false;
@@ -320,6 +322,8 @@ std::vector<DynamicObstacle> World::obstacles() const {
   for (int k = 0; k < motion_.size(); ++k) {
     out[k].position = motion_.positions()[k];
     out[k].velocity = motion_.velocities()[k];
+    out[k].acceleration =
+        (motion_.velocities()[k] - previous_velocities_[k]) / control_period_s_;
     out[k].radius = motion_.radii()[k];
   }
   return out;

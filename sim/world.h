@@ -126,6 +126,7 @@ class World {
   double contact_reach_m_ = 0.0;
   std::vector<std::pair<double, int>> near_walls_;  // scratch
   std::vector<Vec2> previous_positions_;
+  std::vector<Vec2> previous_velocities_;  // for obstacles()' acceleration
   std::mt19937_64 rng_;
   Scan scan_;
   int64_t steps_ = 0;

@@ -38,6 +38,13 @@ EpisodeLayout RobotAndPedestrian(const Vec2& from, const Vec2& to) {
   return l;
 }
 
+// 4 m x 5 m of free space, a wall from x = 4 on.
+OccupancyGrid WallFromX4() {
+  const std::vector<std::string> rows(
+      40, std::string(40, '.') + std::string(10, '#'));
+  return GridFromAscii(rows, 0.1);
+}
+
 TEST_F(WorldTest, StraightLineDistanceMatchesCommandedSpeed) {
   const OccupancyGrid map = BoxedGrid(200, 200, 0.1);  // 20 m square
   auto world = World::Create(spec_, map, StartAt(5.0, 10.0, 0.0), 1);
@@ -145,9 +152,7 @@ TEST_F(WorldTest, CommandsAreClampedToLimits) {
 
 TEST_F(WorldTest, LidarReadsAnalyticDistanceToWallAndDisc) {
   // Wall face at x = 4.0 (cells with x >= 4.0 occupied).
-  std::vector<std::string> rows(40,
-                                std::string(40, '.') + std::string(10, '#'));
-  const OccupancyGrid map = GridFromAscii(rows, 0.1);
+  const OccupancyGrid map = WallFromX4();
   EpisodeLayout layout = StartAt(2.0, 2.0, 0.0);
   ObstacleLayout disc;
   disc.position = Vec2(2.0, 3.5);
@@ -171,9 +176,7 @@ TEST_F(WorldTest, LidarReadsAnalyticDistanceToWallAndDisc) {
 }
 
 TEST_F(WorldTest, CollisionsAreCountedOnRisingEdges) {
-  std::vector<std::string> rows(40,
-                                std::string(40, '.') + std::string(10, '#'));
-  const OccupancyGrid map = GridFromAscii(rows, 0.1);
+  const OccupancyGrid map = WallFromX4();
   auto world = World::Create(spec_, map, StartAt(3.0, 2.0, 0.0), 1);
   ASSERT_TRUE(world.ok());
   World& w = **world;
@@ -201,9 +204,7 @@ TEST_F(WorldTest, CollisionsAreCountedOnRisingEdges) {
 // contact; without it only at contact.
 double XAtFirstCollision(proto::ExperimentSpec spec, double scan_range_m) {
   spec.mutable_episode()->set_collision_scan_range_m(scan_range_m);
-  std::vector<std::string> rows(40,
-                                std::string(40, '.') + std::string(10, '#'));
-  const OccupancyGrid map = GridFromAscii(rows, 0.1);
+  const OccupancyGrid map = WallFromX4();
   auto world = World::Create(spec, map, StartAt(3.0, 2.0, 0.0), 1);
   EXPECT_TRUE(world.ok()) << world.status();
   World& w = **world;
@@ -227,13 +228,11 @@ TEST_F(WorldTest, ScanRangeCountsNearMissesAsCollisions) {
   EXPECT_LT(scan_x, contact_x - 0.01);
 }
 
-TEST_F(WorldTest, ScanRangeNearMissWithoutContactIsOneCollision) {
+TEST_F(WorldTest, ScanRangeNearMissesCountOnRisingEdgesWithoutContact) {
   // Stop 0.33 m from the wall (inside the 0.355 m scan range, no contact),
   // back off, come back: two collisions, no wall contact.
   spec_.mutable_episode()->set_collision_scan_range_m(0.355);
-  std::vector<std::string> rows(40,
-                                std::string(40, '.') + std::string(10, '#'));
-  const OccupancyGrid map = GridFromAscii(rows, 0.1);
+  const OccupancyGrid map = WallFromX4();
   auto world = World::Create(spec_, map, StartAt(3.0, 2.0, 0.0), 1);
   ASSERT_TRUE(world.ok());
   World& w = **world;
@@ -246,6 +245,26 @@ TEST_F(WorldTest, ScanRangeNearMissWithoutContactIsOneCollision) {
   while (w.collision_count() == 1 && w.time_s() < 30.0) w.Step({0.3, 0.0});
   EXPECT_EQ(w.collision_count(), 2);
   EXPECT_EQ(w.static_collision_count(), 0);
+}
+
+TEST_F(WorldTest, ObstacleAccelerationIsTheVelocityChangeOverTheStep) {
+  // A pedestrian walking to a waypoint 1 m away: it starts, walks and
+  // stops there; every step reports (v_now - v_before) / control period.
+  const OccupancyGrid map = BoxedGrid(100, 100, 0.1);
+  const EpisodeLayout layout = RobotAndPedestrian(Vec2(2.0, 2.0), Vec2(3.0, 2.0));
+  auto world = World::Create(spec_, map, layout, 1);
+  ASSERT_TRUE(world.ok()) << world.status();
+  Vec2 before = (*world)->obstacles()[0].velocity;
+  EXPECT_EQ((*world)->obstacles()[0].acceleration, Vec2::Zero());
+  double max_accel = 0.0;
+  for (int i = 0; i < 30; ++i) {
+    (*world)->Step({0.0, 0.0});
+    const DynamicObstacle o = (*world)->obstacles()[0];
+    EXPECT_LT((o.acceleration - (o.velocity - before) / 0.1).norm(), 1e-9);
+    max_accel = std::max(max_accel, o.acceleration.norm());
+    before = o.velocity;
+  }
+  EXPECT_GT(max_accel, 1.0);  // it did start or stop
 }
 
 TEST_F(WorldTest, PedestrianContactCountsAsCollision) {

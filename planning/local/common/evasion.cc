@@ -161,6 +161,12 @@ std::optional<Evasion> GuardCommand(const Pose2& pose, const Twist& velocity,
   return best;
 }
 
+void SetPredictionOptions(const planning::EvasionConfig& config,
+                          LocalObstacleSet::Options* options) {
+  options->acceleration_horizon_s = config.prediction_acceleration_horizon_s();
+  options->max_predicted_speed_mps = config.prediction_max_speed_mps();
+}
+
 absl::Status CheckEvasionConfig(absl::string_view planner,
                                 const planning::EvasionConfig& c) {
   const std::string section = absl::StrCat(planner, ".evasion");
@@ -181,6 +187,12 @@ absl::Status CheckEvasionConfig(absl::string_view planner,
       CheckConfigField(section, c.drive_heading_tolerance_rad() > 0.0,
                        "drive_heading_tolerance_rad",
                        c.drive_heading_tolerance_rad(), "> 0"),
+      CheckConfigField(section, c.prediction_acceleration_horizon_s() >= 0.0,
+                       "prediction_acceleration_horizon_s",
+                       c.prediction_acceleration_horizon_s(), ">= 0"),
+      CheckConfigField(section, c.prediction_max_speed_mps() >= 0.0,
+                       "prediction_max_speed_mps",
+                       c.prediction_max_speed_mps(), ">= 0"),
   };
   return FirstError(checks);
 }

@@ -55,6 +55,10 @@ std::optional<Evasion> GuardCommand(const Pose2& pose, const Twist& velocity,
                                     const planning::EvasionConfig& config,
                                     const Twist& planned);
 
+// Sets the dynamic-obstacle prediction fields of `options` from `config`.
+void SetPredictionOptions(const planning::EvasionConfig& config,
+                          LocalObstacleSet::Options* options);
+
 // InvalidArgument "<planner>.evasion.<field> = <value>: must be <rule>"
 // for a bad config (planning/local/config_check.h format), else OK.
 absl::Status CheckEvasionConfig(absl::string_view planner,

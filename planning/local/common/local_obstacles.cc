@@ -131,9 +131,21 @@ double LocalObstacleSet::DynamicClearance(const Vec2& q, double t,
   double d = std::numeric_limits<double>::infinity();
   for (const DynamicObstacle& o : dynamic_) {
     if (o.velocity.squaredNorm() < min_speed_mps * min_speed_mps) continue;
-    d = std::min(d, (o.position + t * o.velocity - q).norm() - o.radius);
+    d = std::min(d, (Predicted(o, t) - q).norm() - o.radius);
   }
   return d - footprint_radius_m;
+}
+
+Vec2 LocalObstacleSet::Predicted(const DynamicObstacle& o, double t) const {
+  const double ta = std::min(t, options_.acceleration_horizon_s);
+  if (ta <= 0.0) return o.position + t * o.velocity;
+  Vec2 v_end = o.velocity + ta * o.acceleration;
+  const double cap =
+      std::max(o.velocity.norm(), options_.max_predicted_speed_mps);
+  const double speed = v_end.norm();
+  if (speed > cap) v_end *= cap / speed;
+  // Velocity ramps linearly from v to v_end over ta, then stays.
+  return o.position + 0.5 * ta * (o.velocity + v_end) + (t - ta) * v_end;
 }
 
 void LocalObstacleSet::NearestLeftRight(const Vec2& q, double heading,

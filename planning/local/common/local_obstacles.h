@@ -27,6 +27,12 @@ class LocalObstacleSet {
     // < 0 keeps every scan endpoint.
     double dynamic_exclusion_margin_m = 0.15;
     bool include_dynamic_obstacles = true;
+    // Prediction of the dynamic obstacles: constant velocity when
+    // acceleration_horizon_s is 0; otherwise their acceleration is applied
+    // for that long (the speed capped at max(current speed,
+    // max_predicted_speed_mps)), then the velocity is held.
+    double acceleration_horizon_s = 0.0;
+    double max_predicted_speed_mps = 1.2;
   };
 
   // `input` must be valid (non-null pointers), as LocalPlanner::Plan ensures.
@@ -43,7 +49,7 @@ class LocalObstacleSet {
 
   // Footprint clearance (negative: overlap) of a disc of `footprint_radius_m`
   // at q: from the static points, and from the dynamic obstacles at their
-  // constant-velocity prediction for time t (seconds from now) while
+  // prediction (Predicted) for time t (seconds from now) while
   // t <= prediction_horizon_s. Static points farther than
   // footprint_radius_m + 1 m are not searched (clearance capped there).
   double Clearance(const Vec2& q, double t, double footprint_radius_m,
@@ -52,6 +58,9 @@ class LocalObstacleSet {
   // t) that move at least min_speed_mps; +infinity when there are none.
   double DynamicClearance(const Vec2& q, double t, double footprint_radius_m,
                           double min_speed_mps = 0.0) const;
+
+  // Where dynamic obstacle `o` is predicted to be t seconds from now.
+  Vec2 Predicted(const DynamicObstacle& o, double t) const;
 
   // The nearest points left and right of the line through q along
   // `heading` (rad) within max_dist_m (surface distance); -1 when none.

@@ -43,6 +43,33 @@ TEST(LocalObstacleSetTest, NearestMatchesBruteForce) {
   }
 }
 
+TEST(LocalObstacleSetTest, PredictionWithAccelerationCapsSpeed) {
+  auto scene = MakeScene(MakeEmptyGrid(40, 40, 0.1, true), {1.0, 1.0, 0.0},
+                         {3.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  DynamicObstacle o;
+  o.position = Vec2(2.0, 2.0);
+  o.velocity = Vec2(-0.5, 0.0);      // walking -x, turning around
+  o.acceleration = Vec2(2.0, 0.0);
+  scene->obstacles = {o};
+  LocalObstacleSet set;
+  LocalObstacleSet::Options options;
+  set.Build(scene->Input(), options);
+  // Constant velocity by default: the acceleration is ignored.
+  EXPECT_TRUE(set.Predicted(set.dynamic()[0], 2.0).isApprox(Vec2(1.0, 2.0)));
+  options.acceleration_horizon_s = 1.0;
+  options.max_predicted_speed_mps = 1.2;
+  set.Build(scene->Input(), options);
+  // 0.5 s: v goes -0.5 -> +0.5, net displacement 0.
+  EXPECT_TRUE(set.Predicted(set.dynamic()[0], 0.5).isApprox(Vec2(2.0, 2.0)));
+  // After 1 s the velocity would be +1.5: capped at 1.2; the ramp averages
+  // (-0.5 + 1.2) / 2 = 0.35 m/s over the first second, then 1.2 m/s.
+  EXPECT_TRUE(set.Predicted(set.dynamic()[0], 2.0)
+                  .isApprox(Vec2(2.0 + 0.35 + 1.2, 2.0), 1e-12));
+  // Clearance uses the same prediction.
+  EXPECT_NEAR(set.DynamicClearance(Vec2(3.55, 2.0), 2.0, 0.3), -0.6, 1e-9);
+}
+
 TEST(LocalObstacleSetTest, LeftRightSplitsByHeading) {
   OccupancyGrid grid = MakeEmptyGrid(60, 60, 0.1, false);
   AddBox(2.0, 3.5, 2.1, 3.6, &grid);  // above the robot's line
