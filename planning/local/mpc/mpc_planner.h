@@ -7,7 +7,10 @@
 // the previous solution shifted by the time since it was computed (or from
 // a pure-pursuit rollout), solve for the controls under hard velocity
 // bounds, check the first predicted steps for collisions and command the
-// first control, clamped to the robot's limits.
+// first control, clamped to the robot's limits. A stalled solution is
+// re-solved along a detour beside the path, or, without one or once the
+// robot has not moved for stuck_time_s, with the static clearance cut to
+// squeeze_min_obstacle_dist_m (narrow gaps).
 //
 // Infeasible (solver failure, non-finite values, or a collision within the
 // first feasibility_check_steps): termination kInfeasible, the warm start
