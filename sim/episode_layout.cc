@@ -78,14 +78,18 @@ std::vector<ObstacleLayout> ScenarioPedestrians(
   return pedestrians;
 }
 
-// True if some pedestrian starts closer to p than
-// episode.start_clearance_m + robot radius + its radius.
+// How far an obstacle of `radius_m` starts at least from the robot's start
+// and goal: episode.start_clearance_m + both radii.
+double KeepOutM(const proto::ExperimentSpec& spec, double radius_m) {
+  return spec.episode().start_clearance_m() + spec.robot().radius_m() +
+         radius_m;
+}
+
+// True if some pedestrian starts closer to p than KeepOutM.
 bool NearAPedestrian(const Vec2& p, const std::vector<ObstacleLayout>& peds,
                      const proto::ExperimentSpec& spec) {
   for (const ObstacleLayout& o : peds) {
-    const double keep_out = spec.episode().start_clearance_m() +
-                            spec.robot().radius_m() + o.radius_m;
-    if ((o.position - p).norm() < keep_out) return true;
+    if ((o.position - p).norm() < KeepOutM(spec, o.radius_m)) return true;
   }
   return false;
 }
@@ -149,8 +153,7 @@ absl::StatusOr<ObstacleLayout> SampleObstacle(const proto::ExperimentSpec& spec,
   o.force_factor_social = os.social_force().force_factor_social();
   o.force_factor_robot = os.social_force().force_factor_robot();
   std::uniform_int_distribution<size_t> pick(0, cells.size() - 1);
-  const double keep_out =
-      spec.episode().start_clearance_m() + spec.robot().radius_m() + o.radius_m;
+  const double keep_out = KeepOutM(spec, o.radius_m);
   const auto cell = [&](int i) {
     return g.CellCenter(i % g.width, i / g.width);
   };
