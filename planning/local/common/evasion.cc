@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "absl/strings/str_cat.h"
@@ -47,14 +48,30 @@ double RolloutClearance(Pose2 pose, Twist velocity, const Candidate& candidate,
                         bool moving_only = false) {
   const double dt = config.step_s();
   const int steps = std::max(1, static_cast<int>(config.horizon_s() / dt + 0.5));
+  const double r = robot.radius_m;
+  // The static clearance changes by at most the distance driven, so it is
+  // searched again only when that bound could lower the worst clearance:
+  // the result equals min over steps of LocalObstacleSet::Clearance.
+  double static_at_ref = 0.0, driven_since_ref = 0.0;
+  bool have_ref = false;
+  double worst = std::numeric_limits<double>::infinity();
   auto clearance = [&](double t) {
-    return moving_only
-               ? obs.DynamicClearance(pose.position(), t, robot.radius_m,
-                                      config.guard_min_obstacle_speed_mps())
-               : obs.Clearance(pose.position(), t, robot.radius_m,
-                               config.horizon_s());
+    const Vec2 q = pose.position();
+    if (moving_only) {
+      return obs.DynamicClearance(q, t, r,
+                                  config.guard_min_obstacle_speed_mps());
+    }
+    const double dynamic = t > config.horizon_s()
+                               ? std::numeric_limits<double>::infinity()
+                               : obs.DynamicClearance(q, t, r);
+    const double low = std::min(worst, dynamic);
+    if (have_ref && static_at_ref - driven_since_ref >= low) return dynamic;
+    static_at_ref = obs.StaticClearance(q, r);
+    driven_since_ref = 0.0;
+    have_ref = true;
+    return std::min(static_at_ref, dynamic);
   };
-  double worst = clearance(0.0);
+  worst = clearance(0.0);
   for (int k = 1; k <= steps && worst > floor; ++k) {
     const Twist command = candidate.CommandAt(pose, robot, config);
     velocity.v = Approach(velocity.v, command.v, robot.acc_lin_mps2 * dt);
@@ -62,6 +79,7 @@ double RolloutClearance(Pose2 pose, Twist velocity, const Candidate& candidate,
     pose.theta = WrapAngle(pose.theta + velocity.w * dt);
     pose.x += velocity.v * dt * std::cos(pose.theta);
     pose.y += velocity.v * dt * std::sin(pose.theta);
+    driven_since_ref += std::abs(velocity.v) * dt;
     worst = std::min(worst, clearance(k * dt));
   }
   return worst;

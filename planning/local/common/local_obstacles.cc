@@ -13,6 +13,11 @@ void LocalObstacleSet::Build(const LocalPlanInput& input,
   raw_radii_.clear();
   dynamic_.clear();
   if (options.include_dynamic_obstacles) dynamic_ = *input.obstacles;
+  speed_cap_.resize(dynamic_.size());
+  for (size_t i = 0; i < dynamic_.size(); ++i) {
+    speed_cap_[i] = std::max(dynamic_[i].velocity.norm(),
+                             options.max_predicted_speed_mps);
+  }
   const Vec2 robot = input.pose.position();
   const double r2 = options.search_radius_m * options.search_radius_m;
   const double cell_radius = 0.5 * input.costmap->resolution_m();
@@ -114,13 +119,18 @@ int LocalObstacleSet::Nearest(const Vec2& q, double max_dist_m,
   return best;
 }
 
-double LocalObstacleSet::Clearance(const Vec2& q, double t,
-                                   double footprint_radius_m,
-                                   double prediction_horizon_s) const {
+double LocalObstacleSet::StaticClearance(const Vec2& q,
+                                         double footprint_radius_m) const {
   const double reach = footprint_radius_m + 1.0;
   double d = reach;
   if (Nearest(q, reach, &d) < 0) d = reach;
-  const double static_clearance = d - footprint_radius_m;
+  return d - footprint_radius_m;
+}
+
+double LocalObstacleSet::Clearance(const Vec2& q, double t,
+                                   double footprint_radius_m,
+                                   double prediction_horizon_s) const {
+  const double static_clearance = StaticClearance(q, footprint_radius_m);
   if (t > prediction_horizon_s) return static_clearance;
   return std::min(static_clearance, DynamicClearance(q, t, footprint_radius_m));
 }
@@ -129,21 +139,26 @@ double LocalObstacleSet::DynamicClearance(const Vec2& q, double t,
                                           double footprint_radius_m,
                                           double min_speed_mps) const {
   double d = std::numeric_limits<double>::infinity();
-  for (const DynamicObstacle& o : dynamic_) {
+  for (int i = 0; i < static_cast<int>(dynamic_.size()); ++i) {
+    const DynamicObstacle& o = dynamic_[i];
     if (o.velocity.squaredNorm() < min_speed_mps * min_speed_mps) continue;
-    d = std::min(d, (Predicted(o, t) - q).norm() - o.radius);
+    // |p - q| - r < d, without a square root for the obstacles that lose.
+    const double reach = d + o.radius;
+    const double sq = (Predicted(i, t) - q).squaredNorm();
+    if (reach > 0.0 && sq >= reach * reach) continue;
+    d = std::min(d, std::sqrt(sq) - o.radius);
   }
   return d - footprint_radius_m;
 }
 
-Vec2 LocalObstacleSet::Predicted(const DynamicObstacle& o, double t) const {
+Vec2 LocalObstacleSet::Predicted(int i, double t) const {
+  const DynamicObstacle& o = dynamic_[i];
   const double ta = std::min(t, options_.acceleration_horizon_s);
   if (ta <= 0.0) return o.position + t * o.velocity;
   Vec2 v_end = o.velocity + ta * o.acceleration;
-  const double cap =
-      std::max(o.velocity.norm(), options_.max_predicted_speed_mps);
-  const double speed = v_end.norm();
-  if (speed > cap) v_end *= cap / speed;
+  const double cap = speed_cap_[i];
+  const double speed_sq = v_end.squaredNorm();
+  if (speed_sq > cap * cap) v_end *= cap / std::sqrt(speed_sq);
   // Velocity ramps linearly from v to v_end over ta, then stays.
   return o.position + 0.5 * ta * (o.velocity + v_end) + (t - ta) * v_end;
 }

@@ -54,13 +54,17 @@ class LocalObstacleSet {
   // footprint_radius_m + 1 m are not searched (clearance capped there).
   double Clearance(const Vec2& q, double t, double footprint_radius_m,
                    double prediction_horizon_s) const;
+  // The static part of Clearance alone (capped at 1 m). It changes by at
+  // most the distance q moves.
+  double StaticClearance(const Vec2& q, double footprint_radius_m) const;
   // The same from the dynamic obstacles only (their predicted positions at
   // t) that move at least min_speed_mps; +infinity when there are none.
   double DynamicClearance(const Vec2& q, double t, double footprint_radius_m,
                           double min_speed_mps = 0.0) const;
 
-  // Where dynamic obstacle `o` is predicted to be t seconds from now.
-  Vec2 Predicted(const DynamicObstacle& o, double t) const;
+  // Where dynamic obstacle dynamic()[i] is predicted to be t seconds from
+  // now.
+  Vec2 Predicted(int i, double t) const;
 
   // The nearest points left and right of the line through q along
   // `heading` (rad) within max_dist_m (surface distance); -1 when none.
@@ -82,6 +86,8 @@ class LocalObstacleSet {
   std::vector<double> radii_;
   std::vector<int> bucket_start_;  // CSR offsets, size buckets^2 + 1
   std::vector<DynamicObstacle> dynamic_;
+  // Per dynamic obstacle: max(|velocity|, max_predicted_speed_mps).
+  std::vector<double> speed_cap_;
   // Scratch for BuildIndex.
   std::vector<Vec2> raw_points_;
   std::vector<double> raw_radii_;

@@ -56,15 +56,15 @@ TEST(LocalObstacleSetTest, PredictionWithAccelerationCapsSpeed) {
   LocalObstacleSet::Options options;
   set.Build(scene->Input(), options);
   // Constant velocity by default: the acceleration is ignored.
-  EXPECT_TRUE(set.Predicted(set.dynamic()[0], 2.0).isApprox(Vec2(1.0, 2.0)));
+  EXPECT_TRUE(set.Predicted(0, 2.0).isApprox(Vec2(1.0, 2.0)));
   options.acceleration_horizon_s = 1.0;
   options.max_predicted_speed_mps = 1.2;
   set.Build(scene->Input(), options);
   // 0.5 s: v goes -0.5 -> +0.5, net displacement 0.
-  EXPECT_TRUE(set.Predicted(set.dynamic()[0], 0.5).isApprox(Vec2(2.0, 2.0)));
+  EXPECT_TRUE(set.Predicted(0, 0.5).isApprox(Vec2(2.0, 2.0)));
   // After 1 s the velocity would be +1.5: capped at 1.2; the ramp averages
   // (-0.5 + 1.2) / 2 = 0.35 m/s over the first second, then 1.2 m/s.
-  EXPECT_TRUE(set.Predicted(set.dynamic()[0], 2.0)
+  EXPECT_TRUE(set.Predicted(0, 2.0)
                   .isApprox(Vec2(2.0 + 0.35 + 1.2, 2.0), 1e-12));
   // Clearance uses the same prediction.
   EXPECT_NEAR(set.DynamicClearance(Vec2(3.55, 2.0), 2.0, 0.3), -0.6, 1e-9);
