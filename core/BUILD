@@ -24,6 +24,13 @@ cc_library(
     deps = [":geometry"],
 )
 
+# mallopt and OPENBLAS_NUM_THREADS for the binaries that run loops.
+cc_library(
+    name = "process_setup",
+    srcs = ["process_setup.cc"],
+    hdrs = ["process_setup.h"],
+)
+
 cc_library(
     name = "scan",
     hdrs = ["scan.h"],

@@ -82,6 +82,7 @@ cc_binary(
         "//data:arena_eval",
     ] + glob(["specs/*.textproto"]),
     deps = [
+        "//core:process_setup",
         ":experiment_runner",
         "//core:file_io",
         "//proto:experiment_spec_cc_proto",

@@ -13,6 +13,7 @@
 #include "absl/flags/usage.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_split.h"
+#include "core/process_setup.h"
 #include "core/file_io.h"
 #include "experiments/experiment_runner.h"
 #include "proto/experiment_spec.pb.h"
@@ -58,6 +59,7 @@ int Fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  aio::ConfigureProcess(argc, argv);
   absl::SetProgramUsageMessage(
       "Runs an experiment spec: every planner on every world, N episodes each.\n"
       "  bazel run //experiments:run -- --spec=experiments/specs/arena_eval_dwa.textproto "

@@ -43,7 +43,7 @@ cc_binary(
         ":train_spec_cc_proto",
         ":trainer",
         "//core:file_io",
-        "//learning/ppo:runtime",
+        "//core:process_setup",
         "//proto:text_spec",
         "//third_party:absl_flags",
         # Planners a DISCRETE_PLANNER (switch) spec may select.
@@ -64,7 +64,7 @@ cc_binary(
         "//learning/env:vec_env",
         "//learning/ppo:policy_model",
         "//learning/ppo:ppo_agent",
-        "//learning/ppo:runtime",
+        "//core:process_setup",
         "//proto:text_spec",
         "//third_party:absl_flags",
     ],
@@ -94,6 +94,7 @@ cc_binary(
         "//learning/models/drl:arena_eval.textproto",
     ],
     deps = [
+        "//core:process_setup",
         ":train_spec_cc_proto",
         "//core:file_io",
         "//learning/env:vec_env",

@@ -15,6 +15,7 @@
 #include "absl/flags/parse.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "core/process_setup.h"
 #include "core/file_io.h"
 #include "learning/env/vec_env.h"
 #include "learning/train_spec.pb.h"
@@ -122,6 +123,7 @@ int Main() {
 }  // namespace aio
 
 int main(int argc, char** argv) {
+  aio::ConfigureProcess(argc, argv);
   absl::ParseCommandLine(argc, argv);
   return aio::Main();
 }

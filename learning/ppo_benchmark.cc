@@ -18,7 +18,7 @@
 #include "learning/env/vec_env.h"
 #include "learning/ppo/policy_model.h"
 #include "learning/ppo/ppo_agent.h"
-#include "learning/ppo/runtime.h"
+#include "core/process_setup.h"
 #include "learning/trainer.h"
 #include "proto/text_spec.h"
 
@@ -146,7 +146,7 @@ int InferenceBenchmark(const learning::TrainSpec& spec) {
 }  // namespace aio
 
 int main(int argc, char** argv) {
-  aio::ConfigureTorchProcess(argc, argv);
+  aio::ConfigureProcess(argc, argv);
   absl::ParseCommandLine(argc, argv);
   aio::learning::TrainSpec spec;
   const absl::Status s = aio::ReadTextSpecFile(

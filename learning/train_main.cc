@@ -7,7 +7,7 @@
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
 #include "core/file_io.h"
-#include "learning/ppo/runtime.h"
+#include "core/process_setup.h"
 #include "learning/train_spec.pb.h"
 #include "learning/trainer.h"
 #include "proto/text_spec.h"
@@ -23,7 +23,7 @@ ABSL_FLAG(int64_t, total_env_steps, 0,
           "override the spec's total_env_steps (0: keep)");
 
 int main(int argc, char** argv) {
-  aio::ConfigureTorchProcess(argc, argv);
+  aio::ConfigureProcess(argc, argv);
   absl::SetProgramUsageMessage(
       "train a PPO agent: --spec=FILE --out=DIR [--resume]");
   absl::ParseCommandLine(argc, argv);

@@ -113,8 +113,3 @@ cc_test(
     ],
 )
 
-cc_library(
-    name = "runtime",
-    srcs = ["runtime.cc"],
-    hdrs = ["runtime.h"],
-)

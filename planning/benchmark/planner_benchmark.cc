@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "core/process_setup.h"
 #include "core/file_io.h"
 #include "perception/costmap.h"
 #include "perception/dynamic_scan.h"
@@ -250,4 +251,11 @@ BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, mpc, MpcDefaults())
 }  // namespace
 }  // namespace aio
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  aio::ConfigureProcess(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

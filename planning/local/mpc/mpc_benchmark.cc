@@ -1,11 +1,11 @@
 // Per-call time of the MPC planner on the eval_indoor map (101 x 101 cells
 // of 0.3 m) with a 360-beam scan and 20 moving discs near the robot.
 //   bazel run -c opt //planning/local/mpc:mpc_benchmark
-#include <malloc.h>
 
 #include <memory>
 
 #include "benchmark/benchmark.h"
+#include "core/process_setup.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/local/test_support/planner_benchmark_loop.h"
 
@@ -49,11 +49,7 @@ BENCHMARK(BM_MpcCorridorGrid)->Unit(benchmark::kMillisecond);
 }  // namespace aio
 
 int main(int argc, char** argv) {
-  // As the experiment binaries do (TOOLCHAIN.md): keep glibc from returning
-  // and re-faulting memory between calls.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, 256 << 20);
+  aio::ConfigureProcess(argc, argv);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,4 +1,4 @@
-#include "learning/ppo/runtime.h"
+#include "core/process_setup.h"
 
 #include <malloc.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 
 namespace aio {
 
-void ConfigureTorchProcess(int argc, char** argv) {
+void ConfigureProcess(int argc, char** argv) {
   (void)argc;
   if (std::getenv("OPENBLAS_NUM_THREADS") == nullptr) {
     setenv("OPENBLAS_NUM_THREADS", "1", 1);
