@@ -27,7 +27,6 @@ cc_binary(
     srcs = ["planner_benchmark.cc"],
     data = ["//data:arena_eval"],
     deps = [
-        "//core:process_setup",
         ":arena_map_reader",
         "//core:file_io",
         "//perception:costmap",

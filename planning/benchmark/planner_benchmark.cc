@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
-#include "core/process_setup.h"
 #include "core/file_io.h"
 #include "perception/costmap.h"
 #include "perception/dynamic_scan.h"
@@ -252,10 +251,5 @@ BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, mpc, MpcDefaults())
 }  // namespace aio
 
 int main(int argc, char** argv) {
-  aio::ConfigureProcess(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return aio::test_support::RunBenchmarkMain(argc, argv);
 }

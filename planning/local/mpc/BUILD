@@ -82,7 +82,6 @@ cc_binary(
     srcs = ["mpc_benchmark.cc"],
     data = ["//data:arena_eval"],
     deps = [
-        "//core:process_setup",
         ":mpc_planner",
         "//planning/local:local_planner_registry",
         "//planning/local/test_support:planner_benchmark_loop",

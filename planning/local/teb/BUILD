@@ -113,7 +113,6 @@ cc_binary(
     srcs = ["teb_benchmark.cc"],
     data = ["//data:arena_eval"],
     deps = [
-        "//core:process_setup",
         ":teb_planner",
         "//planning/local:local_planner_registry",
         "//planning/local/test_support:planner_benchmark_loop",

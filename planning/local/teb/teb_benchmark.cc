@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "benchmark/benchmark.h"
-#include "core/process_setup.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/local/test_support/planner_benchmark_loop.h"
 
@@ -72,10 +71,5 @@ BENCHMARK(BM_TebLinearSolver)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 }  // namespace aio
 
 int main(int argc, char** argv) {
-  aio::ConfigureProcess(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return aio::test_support::RunBenchmarkMain(argc, argv);
 }

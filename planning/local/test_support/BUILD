@@ -51,6 +51,7 @@ cc_library(
     srcs = ["planner_benchmark_loop.cc"],
     hdrs = ["planner_benchmark_loop.h"],
     deps = [
+        "//core:process_setup",
         ":planner_scene",
         "//planning/local:local_planner",
         "//third_party:benchmark",

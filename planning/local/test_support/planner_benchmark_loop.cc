@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/process_setup.h"
+
 namespace aio {
 namespace test_support {
 namespace {
@@ -76,6 +78,15 @@ void RunPlannerBenchmark(benchmark::State& state, LocalPlanner* planner,
   state.counters["infeasible"] = infeasible / n;
   state.counters["iterations"] = iterations / n;
   if (episodes > 0) state.counters["progress_m"] = progress / episodes;
+}
+
+int RunBenchmarkMain(int argc, char** argv) {
+  ConfigureProcess(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
 }
 
 }  // namespace test_support

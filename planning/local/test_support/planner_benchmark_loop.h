@@ -36,5 +36,10 @@ struct PlannerBenchmarkOptions {
 void RunPlannerBenchmark(benchmark::State& state, LocalPlanner* planner,
                          const PlannerBenchmarkOptions& options);
 
+// main() of the planner benchmark binaries: core/process_setup first (so
+// that timings do not swing with malloc trimming), then every registered
+// benchmark. Returns the exit code.
+int RunBenchmarkMain(int argc, char** argv);
+
 }  // namespace test_support
 }  // namespace aio
