@@ -104,6 +104,8 @@ absl::Status ValidateExperimentSpec(const proto::ExperimentSpec& spec,
     c.Fail("obstacles.radius_max_m", o.radius_max_m(), "must be >= radius_min_m");
   }
   c.NonNegative("obstacles.speed_mps", o.speed_mps());
+  c.InRange("obstacles.social_force.time_scale", o.social_force().time_scale(),
+            1e-3, 100.0);
   const auto& t = spec.timing();
   c.InRange("timing.physics_dt_s", t.physics_dt_s(), 1e-4, 0.1);
   c.Positive("timing.control_period_s", t.control_period_s());

@@ -273,6 +273,17 @@ cc_test(
 )
 
 cc_test(
+    name = "obstacle_motion_test",
+    srcs = ["test/obstacle_motion_test.cc"],
+    deps = [
+        ":distance_field",
+        ":obstacle_motion",
+        ":sim_test_util",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
     name = "episode_layout_test",
     srcs = ["test/episode_layout_test.cc"],
     data = ["//data:arena_eval"],

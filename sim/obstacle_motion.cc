@@ -30,6 +30,7 @@ void ObstacleMotion::Reset(const std::vector<ObstacleLayout>& layouts) {
   const size_t n = layouts.size();
   positions_.resize(n);
   velocities_.assign(n, Vec2::Zero());
+  walking_velocities_.assign(n, Vec2::Zero());
   radii_.resize(n);
   headings_.resize(n);
   waypoint_index_.assign(n, 0);
@@ -79,7 +80,7 @@ Vec2 ObstacleMotion::SocialAcceleration(int i, const Vec2& robot) const {
     const double d = to.norm();
     if (d > 1e-9) desired = o.speed_mps / d * to;
   }
-  Vec2 acc = o.force_factor_desired * (desired - velocities_[i]) /
+  Vec2 acc = o.force_factor_desired * (desired - walking_velocities_[i]) /
              sf.relaxation_time_s();
   Vec2 wall;
   if (o.force_factor_obstacle != 0.0 &&
@@ -125,14 +126,17 @@ void ObstacleMotion::Advance(double dt, double time_s, const Vec2& robot,
     const Vec2 before = positions_[i];
     if (time_s < o.start_delay_s) {
       velocities_[i].setZero();
+      walking_velocities_[i].setZero();
       continue;
     }
     switch (o.motion_model) {
       case proto::SOCIAL_FORCE: {
-        Vec2 v = velocities_[i] + dt * acc[i];
+        const double h = sf.time_scale() * dt;  // pedestrian time
+        Vec2 v = walking_velocities_[i] + h * acc[i];
         const double speed = v.norm();
         if (speed > o.speed_mps) v *= o.speed_mps / speed;
-        MoveClear(i, dt * v);
+        MoveClear(i, h * v);
+        walking_velocities_[i] = (positions_[i] - before) / h;
         if (!o.waypoints.empty() &&
             (o.waypoints[waypoint_index_[i]] - positions_[i]).norm() <
                 sf.waypoint_radius_m()) {

@@ -13,7 +13,9 @@
 //   + f_robot A exp((r + r_robot - d_robot) / B) n_robot,
 //   |v| <= v0, with SocialForceSpec's tau, sigma, A (social_strength) and B
 //   (social_range_m); terms below 1e-3 A (d - r_sum > B ln 1000) are skipped.
-//   A waypoint counts as reached within waypoint_radius_m.
+//   A waypoint counts as reached within waypoint_radius_m. The model runs
+//   on pedestrian time: a step of dt advances it by time_scale * dt, and
+//   velocities() reports the resulting motion per simulated second.
 // Every model keeps discs out of the static walls (a blocked step slides
 // along the free axis or is not taken). An obstacle stands still until its
 // start_delay_s has passed. Deterministic given the RNG.
@@ -57,6 +59,8 @@ class ObstacleMotion {
   double robot_radius_m_;
   std::vector<ObstacleLayout> layouts_;
   std::vector<Vec2> positions_, velocities_;
+  // Social force: the model's own velocity, per second of pedestrian time.
+  std::vector<Vec2> walking_velocities_;
   std::vector<double> radii_, headings_;
   std::vector<int> waypoint_index_;
   std::vector<Vec2> acceleration_;  // scratch
