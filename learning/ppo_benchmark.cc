@@ -15,10 +15,10 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "core/file_io.h"
+#include "core/process_setup.h"
 #include "learning/env/vec_env.h"
 #include "learning/ppo/policy_model.h"
 #include "learning/ppo/ppo_agent.h"
-#include "core/process_setup.h"
 #include "learning/trainer.h"
 #include "proto/text_spec.h"
 
