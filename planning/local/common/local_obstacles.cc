@@ -88,10 +88,15 @@ void LocalObstacleSet::ForEachNear(const Vec2& q, double reach,
   const double inv = 1.0 / options_.bucket_size_m;
   const Vec2 lo = (q - origin_ - Vec2::Constant(reach)) * inv;
   const Vec2 hi = (q - origin_ + Vec2::Constant(reach)) * inv;
-  const int x0 = std::max(0, static_cast<int>(std::floor(lo.x())));
-  const int y0 = std::max(0, static_cast<int>(std::floor(lo.y())));
-  const int x1 = std::min(n - 1, static_cast<int>(std::floor(hi.x())));
-  const int y1 = std::min(n - 1, static_cast<int>(std::floor(hi.y())));
+  // Bucket range clamped to the grid before the cast to int (a query far
+  // outside it, or a non-finite one, visits nothing instead of indexing out
+  // of bucket_start_).
+  const auto bucket = [n](double g) {
+    return static_cast<int>(std::floor(std::clamp(g, 0.0, n - 1.0)));
+  };
+  if (!(lo.x() <= n && lo.y() <= n && hi.x() >= 0.0 && hi.y() >= 0.0)) return;
+  const int x0 = bucket(lo.x()), y0 = bucket(lo.y());
+  const int x1 = bucket(hi.x()), y1 = bucket(hi.y());
   for (int by = y0; by <= y1; ++by) {
     const int row = by * n;
     const int end = bucket_start_[row + x1 + 1];

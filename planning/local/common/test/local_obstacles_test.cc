@@ -43,6 +43,26 @@ TEST(LocalObstacleSetTest, NearestMatchesBruteForce) {
   }
 }
 
+TEST(LocalObstacleSetTest, QueriesOutsideTheGridFindNothing) {
+  OccupancyGrid grid = MakeEmptyGrid(80, 80, 0.1, true);
+  AddBox(4.5, 3.5, 5.0, 4.5, &grid);
+  auto scene = MakeScene(grid, {4.0, 4.0, 0.0}, {6.0, 6.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  LocalObstacleSet set;
+  LocalObstacleSet::Options options;
+  options.search_radius_m = 2.0;
+  set.Build(scene->Input(), options);
+  ASSERT_GT(set.size(), 0);
+  EXPECT_GE(set.Nearest(Vec2(4.2, 4.0), 0.5, nullptr), 0);
+  const double nan = std::nan("");
+  for (const Vec2& q : {Vec2(nan, 4.0), Vec2(4.0, nan), Vec2(1e12, 4.0),
+                        Vec2(4.0, -1e12), Vec2(40.0, 4.0)}) {
+    double d = 0.0;
+    EXPECT_EQ(set.Nearest(q, 0.5, &d), -1) << q.transpose();
+    EXPECT_TRUE(std::isinf(d));
+  }
+}
+
 TEST(LocalObstacleSetTest, PredictionWithAccelerationCapsSpeed) {
   auto scene = MakeScene(MakeEmptyGrid(40, 40, 0.1, true), {1.0, 1.0, 0.0},
                          {3.0, 3.0, 0.0});
