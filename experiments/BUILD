@@ -6,14 +6,34 @@ cc_library(
     visibility = ["//tests:__subpackages__"],
     srcs = ["results_table.cc"],
     hdrs = ["results_table.h"],
-    deps = ["//third_party:absl"],
+    deps = [
+        ":statistics",
+        "//third_party:absl",
+    ],
 )
 
 cc_test(
     name = "results_table_test",
     srcs = ["test/results_table_test.cc"],
+    data = ["//data:arena_eval/reference_results.csv"],
     deps = [
         ":results_table",
+        "//third_party:absl",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_library(
+    name = "statistics",
+    srcs = ["statistics.cc"],
+    hdrs = ["statistics.h"],
+)
+
+cc_test(
+    name = "statistics_test",
+    srcs = ["test/statistics_test.cc"],
+    deps = [
+        ":statistics",
         "//third_party:gtest_main",
     ],
 )
@@ -25,9 +45,9 @@ cc_library(
     hdrs = ["episode_runner.h"],
     deps = [
         ":results_table",
+        "//episode:episode_loop",
         "//perception:costmap",
         "//planning/local:local_planner_registry",
-        "//planning/navigation:navigation_stack",
         "//proto:experiment_spec_cc_proto",
         "//proto:spec_conversions",
         "//sim",
@@ -66,6 +86,8 @@ PLANNERS = [
     "//learning/planners/drl:drl_planner",
     "//learning/planners/rlca:rlca_planner",
     "//learning/planners/cadrl:cadrl_planner",
+    "//planning/switch",
+    "//episode:oracle_switch",
 ]
 
 # The shipped specs, for tests that check they load.

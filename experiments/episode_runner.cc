@@ -9,11 +9,10 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "episode/episode_loop.h"
 #include "planning/local/local_planner_registry.h"
 #include "proto/spec_conversions.h"
-#include "planning/navigation/navigation_stack.h"
 #include "sim/episode.h"
-#include "sim/episode_layout.h"
 #include "sim/world.h"
 
 namespace aio {
@@ -46,17 +45,16 @@ void FillTimings(const std::vector<double>& plan_ms,
   row->iteration_ms_p50 = Percentile(iteration_ms, 50);
 }
 
-void AppendTrajectoryLine(const World& w, const Twist& command,
-                          const LocalPlanResult& result,
-                          const std::string& planner, int collisions,
-                          std::string* out) {
+void AppendTrajectoryLine(const World& w, const LocalPlanResult& result,
+                          int collisions, std::string* out) {
+  const Twist& command = result.command;
   const Pose2 pose = w.robot_pose();
   const Twist vel = w.robot_velocity();
   double min_range = w.scan().range_max_m;
   for (float r : w.scan().ranges) min_range = std::min<double>(min_range, r);
   absl::StrAppendFormat(out, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%s,%.4f,%d,%.3f\n",
                         w.time_s(), pose.x, pose.y, pose.theta, vel.v, vel.w,
-                        command.v, command.w, planner,
+                        command.v, command.w, result.driven_by,
                         PlanTerminationName(result.termination),
                         result.solve_ms, collisions, min_range);
 }
@@ -113,58 +111,42 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   row.episode = episode;
   row.seed = seed;
 
-  auto layout = SampleEpisodeLayout(*ctx.map, spec, seed);
+  auto loop = EpisodeLoop::Create(spec, ctx.map, ctx.costmap);
+  if (!loop.ok()) return ErrorRow(row, loop.status());
+  auto layout = (*loop)->SampleLayout(seed);
   if (!layout.ok()) return ErrorRow(row, layout.status());
   row.start_x_m = layout->robot_start.x;
   row.start_y_m = layout->robot_start.y;
   row.goal_x_m = layout->goal.x();
   row.goal_y_m = layout->goal.y();
-  auto world = World::Create(spec, ctx.map->grid, *layout, seed);
-  if (!world.ok()) return ErrorRow(row, world.status());
   auto planner = CreateLocalPlanner(planner_config, RobotModelFromSpec(spec.robot()));
   if (!planner.ok()) return ErrorRow(row, planner.status());
-  const auto& lidar = spec.lidar();
-  auto nav = NavigationStack::Create(
-      ctx.costmap, spec.perception(), spec.global_planner(),
-      BeamLayout::FromSpan(lidar.num_beams(), lidar.angle_min_rad(),
-                           lidar.angle_span_rad(), lidar.range_max_m()),
-      MixSeed(seed, 0x6e6176));
-  if (!nav.ok()) return ErrorRow(row, nav.status());
-  const Pose2 goal{layout->goal.x(), layout->goal.y(), 0.0};
-  (*nav)->Reset(goal, MixSeed(seed, 0x6e6176));
-
-  EpisodeTracker tracker(spec, *layout);
-  std::vector<double> plan_ms, iteration_ms;
-  World& w = **world;
-  LocalPlanner& p = **planner;
+  EpisodeLoop& l = **loop;
+  if (absl::Status s = l.Reset(*layout, seed, {planner->get()}); !s.ok()) {
+    return ErrorRow(row, s);
+  }
   if (recording != nullptr) {
     recording->trajectory_csv = TrajectoryCsvHeader();
     recording->agents_csv = AgentsCsvHeader();
   }
-  while (!tracker.done()) {
-    const auto start = std::chrono::steady_clock::now();
-    const NavigationFrame& frame = (*nav)->Update(
-        w.time_s(), w.robot_pose(), w.robot_velocity(), w.scan(), w.obstacles());
-    auto result = p.Plan(frame.input);
-    iteration_ms.push_back(MsSince(start));
-    if (!result.ok()) return ErrorRow(row, result.status());
-    plan_ms.push_back(result->solve_ms);
-    w.Step(result->command);
-    if (!w.status().ok()) return ErrorRow(row, w.status());
-    tracker.Update(w);
+  while (!l.done()) {
+    absl::StatusOr<ControlStep> step = l.Step(**planner);
+    if (!step.ok()) return ErrorRow(row, step.status());
     if (recording != nullptr) {
-      AppendTrajectoryLine(w, result->command, *result, row.planner,
-                           tracker.collisions(), &recording->trajectory_csv);
-      AppendAgentLines(w, &recording->agents_csv);
+      AppendTrajectoryLine(l.world(), step->result,
+                           l.tracker().collisions(), &recording->trajectory_csv);
+      AppendAgentLines(l.world(), &recording->agents_csv);
     }
   }
+  const EpisodeTracker& tracker = l.tracker();
   row.outcome = EpisodeOutcomeName(tracker.outcome());
   row.collisions = tracker.collisions();
-  row.static_collisions = w.static_collision_count();
+  row.static_collisions = l.world().static_collision_count();
   row.path_length_m = tracker.path_length_m();
   row.travel_time_s = tracker.time_s();
-  row.planner_usage = absl::StrCat(row.planner, ":1");
-  FillTimings(plan_ms, iteration_ms, &row);
+  row.planner_usage = l.UsageString();
+  row.switches = l.switches();
+  FillTimings(l.plan_ms(), l.iteration_ms(), &row);
   return row;
 }
 

@@ -137,14 +137,24 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
     rows = ReadPartial(partial_path);
     for (const EpisodeRow& r : rows) done.insert({r.planner, r.world_index, r.episode});
   }
-  const int episodes = options.episodes > 0 ? options.episodes : spec.episodes();
+  // Episodes per world of each planner: --episodes, else the planner's
+  // own `episodes`, else the spec's.
+  std::vector<int> episodes(spec.planners_size());
+  for (int p = 0; p < spec.planners_size(); ++p) {
+    const int own = spec.planners(p).episodes();
+    episodes[p] = options.episodes > 0 ? options.episodes
+                                       : (own > 0 ? own : spec.episodes());
+  }
+  const int most = *std::max_element(episodes.begin(), episodes.end());
   std::vector<Job> jobs;
   // Episode-major order so that a partial run covers all planners evenly.
-  for (int e = 0; e < episodes; ++e) {
+  for (int e = 0; e < most; ++e) {
     if (e % options.shard_count != options.shard_index) continue;
     for (int w = 0; w < spec.worlds_size(); ++w) {
       for (int p = 0; p < spec.planners_size(); ++p) {
-        if (!done.count({labels[p], w, e})) jobs.push_back({p, w, e});
+        if (e < episodes[p] && !done.count({labels[p], w, e})) {
+          jobs.push_back({p, w, e});
+        }
       }
     }
   }

@@ -4,17 +4,23 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <utility>
 
+#include "absl/strings/match.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "absl/strings/strip.h"
+#include "experiments/statistics.h"
 
 namespace aio {
 namespace {
 
-constexpr int kEpisodeColumns = 25;
+constexpr int kEpisodeColumns = 26;
+// Logs written before the `switches` column; their rows parse with 0 switches.
+constexpr int kOldEpisodeColumns = 25;
 
 std::string Quote(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -65,6 +71,121 @@ bool ParseNumOrEmpty(const std::string& field, double* v) {
   return absl::SimpleAtod(field, v);
 }
 
+// Calls per planner name, in order of first appearance.
+struct UsageWeights {
+  std::vector<std::string> names;
+  std::map<std::string, double> calls;
+};
+
+// Adds `calls` x each share of `usage` ("teb:0.8;drl:0.2"). Malformed
+// entries are skipped: one bad log line must not cost the whole summary.
+void AddUsage(const std::string& usage, int calls, UsageWeights* weights) {
+  if (calls <= 0) return;
+  for (absl::string_view entry : absl::StrSplit(usage, ';')) {
+    const size_t colon = entry.find(':');
+    if (colon == absl::string_view::npos) continue;
+    const std::string name(absl::StripAsciiWhitespace(entry.substr(0, colon)));
+    double share = 0.0;
+    if (name.empty() || !absl::SimpleAtod(entry.substr(colon + 1), &share) ||
+        !std::isfinite(share) || share < 0.0) {
+      continue;
+    }
+    if (weights->calls.emplace(name, 0.0).second) {
+      weights->names.push_back(name);
+    }
+    weights->calls[name] += share * calls;
+  }
+}
+
+// "teb:0.81;drl:0.19". Rounds the cumulative shares to cents so that each
+// share is within 0.01 of its exact value, none is negative, and they sum to
+// exactly 1.00 (the rounding is absorbed along the way, not all by one name).
+std::string FormatUsage(const UsageWeights& weights) {
+  double total = 0.0;
+  for (const auto& [name, calls] : weights.calls) total += calls;
+  if (!(total > 0.0)) return "";
+  std::vector<std::string> parts;
+  double cumulative = 0.0;
+  long previous_cents = 0;
+  for (size_t i = 0; i < weights.names.size(); ++i) {
+    cumulative += weights.calls.at(weights.names[i]);
+    const long cents = i + 1 == weights.names.size()
+                           ? 100
+                           : std::lround(100.0 * cumulative / total);
+    parts.push_back(absl::StrFormat("%s:%.2f", weights.names[i],
+                                    (cents - previous_cents) / 100.0));
+    previous_cents = cents;
+  }
+  return absl::StrJoin(parts, ";");
+}
+
+// Counts and sums over one (planner, map, agents) cell.
+struct CellTally {
+  int successes = 0, collision_free = 0, timeouts = 0, collisions = 0,
+      static_collisions = 0, switches = 0;
+  double length = 0.0, time = 0.0, driven_s = 0.0;
+  std::vector<double> p50, p95, it50;
+  UsageWeights usage;
+};
+
+CellTally TallyCell(const std::vector<const EpisodeRow*>& group) {
+  CellTally t;
+  for (const EpisodeRow* r : group) {
+    t.collisions += r->collisions;
+    t.driven_s += r->travel_time_s;
+    t.static_collisions += r->static_collisions;
+    t.switches += r->switches;
+    if (r->collisions == 0) ++t.collision_free;
+    if (r->outcome == "timeout") ++t.timeouts;
+    if (r->outcome == "success") {
+      ++t.successes;
+      t.length += r->path_length_m;
+      t.time += r->travel_time_s;
+    }
+    if (r->planner_calls > 0) {
+      t.p50.push_back(r->planner_ms_p50);
+      t.p95.push_back(r->planner_ms_p95);
+      t.it50.push_back(r->iteration_ms_p50);
+    }
+    AddUsage(r->planner_usage, r->planner_calls, &t.usage);
+  }
+  return t;
+}
+
+// *rate = count / n, with its 95% Wilson interval.
+void SetRate(int count, int n, double* rate, double* lo, double* hi) {
+  *rate = n > 0 ? static_cast<double>(count) / n : 0.0;
+  const RateInterval interval = WilsonInterval(count, n);
+  *lo = interval.lo;
+  *hi = interval.hi;
+}
+
+// Everything but the cell's key.
+SummaryRow SummarizeCell(const std::vector<const EpisodeRow*>& group) {
+  const CellTally t = TallyCell(group);
+  SummaryRow s;
+  s.episodes = static_cast<int>(group.size());
+  const double n = std::max(1, s.episodes);
+  SetRate(t.successes, s.episodes, &s.success_rate, &s.success_lo,
+          &s.success_hi);
+  SetRate(t.collision_free, s.episodes, &s.collision_free_rate,
+          &s.collision_free_lo, &s.collision_free_hi);
+  SetRate(t.timeouts, s.episodes, &s.timeout_rate, &s.timeout_lo,
+          &s.timeout_hi);
+  s.collisions_per_episode = t.collisions / n;
+  s.static_collisions_per_episode = t.static_collisions / n;
+  s.collisions_per_minute =
+      t.driven_s > 0.0 ? 60.0 * t.collisions / t.driven_s : 0.0;
+  s.path_length_m = t.successes ? t.length / t.successes : 0.0;
+  s.travel_time_s = t.successes ? t.time / t.successes : 0.0;
+  s.planner_ms_p50 = Median(t.p50);
+  s.planner_ms_p95 = Median(t.p95);
+  s.iteration_ms_p50 = Median(t.it50);
+  s.switches_per_episode = t.switches / n;
+  s.planner_usage = FormatUsage(t.usage);
+  return s;
+}
+
 }  // namespace
 
 double Percentile(std::vector<double> values, double pct) {
@@ -88,44 +209,9 @@ std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows) {
   }
   std::vector<SummaryRow> out;
   for (const Key& key : order) {
-    const auto& group = groups[key];
-    SummaryRow s;
+    SummaryRow s = SummarizeCell(groups[key]);
     std::tie(s.planner, s.map, s.agents) = key;
-    s.episodes = static_cast<int>(group.size());
-    int successes = 0, collision_free = 0, timeouts = 0, collisions = 0,
-        static_collisions = 0;
-    double length = 0.0, time = 0.0, driven_s = 0.0;
-    std::vector<double> p50, p95, it50;
-    for (const EpisodeRow* r : group) {
-      collisions += r->collisions;
-      driven_s += r->travel_time_s;
-      static_collisions += r->static_collisions;
-      if (r->collisions == 0) ++collision_free;
-      if (r->outcome == "timeout") ++timeouts;
-      if (r->outcome == "success") {
-        ++successes;
-        length += r->path_length_m;
-        time += r->travel_time_s;
-      }
-      if (r->planner_calls > 0) {
-        p50.push_back(r->planner_ms_p50);
-        p95.push_back(r->planner_ms_p95);
-        it50.push_back(r->iteration_ms_p50);
-      }
-    }
-    const double n = std::max(1, s.episodes);
-    s.success_rate = successes / n;
-    s.collision_free_rate = collision_free / n;
-    s.collisions_per_episode = collisions / n;
-    s.static_collisions_per_episode = static_collisions / n;
-    s.collisions_per_minute = driven_s > 0.0 ? 60.0 * collisions / driven_s : 0.0;
-    s.timeout_rate = timeouts / n;
-    s.path_length_m = successes ? length / successes : 0.0;
-    s.travel_time_s = successes ? time / successes : 0.0;
-    s.planner_ms_p50 = Median(p50);
-    s.planner_ms_p95 = Median(p95);
-    s.iteration_ms_p50 = Median(it50);
-    out.push_back(s);
+    out.push_back(std::move(s));
   }
   return out;
 }
@@ -135,7 +221,7 @@ std::string EpisodesCsvHeader() {
          "path_length_m,travel_time_s,planner_calls,planner_ms_mean,"
          "planner_ms_p50,planner_ms_p95,iteration_ms_mean,iteration_ms_p50,"
          "planner_usage,note,success,collision_free,static_collisions,"
-         "start_x_m,start_y_m,goal_x_m,goal_y_m\n";
+         "start_x_m,start_y_m,goal_x_m,goal_y_m,switches\n";
 }
 
 std::string EpisodeCsvLine(const EpisodeRow& r) {
@@ -146,10 +232,10 @@ std::string EpisodeCsvLine(const EpisodeRow& r) {
       ",", Num(r.planner_ms_mean), ",", Num(r.planner_ms_p50), ",",
       Num(r.planner_ms_p95), ",", Num(r.iteration_ms_mean), ",",
       Num(r.iteration_ms_p50), ",", Quote(r.planner_usage), ",", Quote(r.note),
-      ",", r.outcome == "success" ? 1 : 0, ",", r.collisions == 0 ? 1 : 0,
-      ",", r.static_collisions, ",", NumOrEmpty(r.start_x_m), ",",
+      ",", r.outcome == "success" ? 1 : 0, ",", r.collisions == 0 ? 1 : 0, ",",
+      r.static_collisions, ",", NumOrEmpty(r.start_x_m), ",",
       NumOrEmpty(r.start_y_m), ",", NumOrEmpty(r.goal_x_m), ",",
-      NumOrEmpty(r.goal_y_m), "\n");
+      NumOrEmpty(r.goal_y_m), ",", r.switches, "\n");
 }
 
 std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
@@ -160,110 +246,253 @@ std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
 
 std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
   std::string out =
-      "planner,map,agents,episodes,success_rate,collision_free_rate,"
-      "collisions_per_episode,timeout_rate,path_length_m,travel_time_s,"
+      "planner,map,agents,episodes,success_rate,success_rate_lo,"
+      "success_rate_hi,collision_free_rate,collision_free_rate_lo,"
+      "collision_free_rate_hi,collisions_per_episode,timeout_rate,"
+      "timeout_rate_lo,timeout_rate_hi,path_length_m,travel_time_s,"
       "planner_ms_p50,planner_ms_p95,iteration_ms_p50,"
-      "static_collisions_per_episode,collisions_per_minute\n";
+      "static_collisions_per_episode,collisions_per_minute,"
+      "switches_per_episode,planner_usage\n";
   for (const SummaryRow& s : rows) {
     absl::StrAppend(&out, Quote(s.planner), ",", Quote(s.map), ",", s.agents,
                     ",", s.episodes, ",", Num(s.success_rate), ",",
-                    Num(s.collision_free_rate), ",",
+                    Num(s.success_lo), ",", Num(s.success_hi), ",",
+                    Num(s.collision_free_rate), ",", Num(s.collision_free_lo),
+                    ",", Num(s.collision_free_hi), ",",
                     Num(s.collisions_per_episode), ",", Num(s.timeout_rate),
-                    ",", Num(s.path_length_m), ",", Num(s.travel_time_s), ",",
-                    Num(s.planner_ms_p50), ",", Num(s.planner_ms_p95), ",",
-                    Num(s.iteration_ms_p50), ",",
-                    Num(s.static_collisions_per_episode), ",",
-                    Num(s.collisions_per_minute), "\n");
+                    ",", Num(s.timeout_lo), ",", Num(s.timeout_hi), ",");
+    absl::StrAppend(
+        &out, Num(s.path_length_m), ",", Num(s.travel_time_s), ",",
+        Num(s.planner_ms_p50), ",", Num(s.planner_ms_p95), ",",
+        Num(s.iteration_ms_p50), ",", Num(s.static_collisions_per_episode), ",",
+        Num(s.collisions_per_minute), ",", Num(s.switches_per_episode), ",",
+        Quote(s.planner_usage), "\n");
   }
   return out;
 }
 
+namespace {
+
+// Fills `r` from the fields of one episodes.csv row (25 or 26 of them);
+// `where` is "source:line" for the error.
+absl::Status ParseEpisodeFields(const std::vector<std::string>& f,
+                                const std::string& where, EpisodeRow* r) {
+  auto bad = [&](const char* column) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(where, ": bad value in column '", column, "'"));
+  };
+  r->planner = f[0];
+  r->map = f[1];
+  r->outcome = f[6];
+  r->planner_usage = f[16];
+  r->note = f[17];
+  if (!absl::SimpleAtoi(f[2], &r->agents)) return bad("agents");
+  if (!absl::SimpleAtoi(f[3], &r->world_index)) return bad("world_index");
+  if (!absl::SimpleAtoi(f[4], &r->episode)) return bad("episode");
+  if (!absl::SimpleAtoi(f[5], &r->seed)) return bad("seed");
+  if (!absl::SimpleAtoi(f[7], &r->collisions)) return bad("collisions");
+  if (!absl::SimpleAtoi(f[20], &r->static_collisions)) {
+    return bad("static_collisions");
+  }
+  if (!absl::SimpleAtod(f[8], &r->path_length_m)) return bad("path_length_m");
+  if (!absl::SimpleAtod(f[9], &r->travel_time_s)) return bad("travel_time_s");
+  if (!absl::SimpleAtoi(f[10], &r->planner_calls)) return bad("planner_calls");
+  if (!absl::SimpleAtod(f[11], &r->planner_ms_mean)) {
+    return bad("planner_ms_mean");
+  }
+  if (!absl::SimpleAtod(f[12], &r->planner_ms_p50)) {
+    return bad("planner_ms_p50");
+  }
+  if (!absl::SimpleAtod(f[13], &r->planner_ms_p95)) {
+    return bad("planner_ms_p95");
+  }
+  if (!absl::SimpleAtod(f[14], &r->iteration_ms_mean)) {
+    return bad("iteration_ms_mean");
+  }
+  if (!absl::SimpleAtod(f[15], &r->iteration_ms_p50)) {
+    return bad("iteration_ms_p50");
+  }
+  if (!ParseNumOrEmpty(f[21], &r->start_x_m)) return bad("start_x_m");
+  if (!ParseNumOrEmpty(f[22], &r->start_y_m)) return bad("start_y_m");
+  if (!ParseNumOrEmpty(f[23], &r->goal_x_m)) return bad("goal_x_m");
+  if (!ParseNumOrEmpty(f[24], &r->goal_y_m)) return bad("goal_y_m");
+  if (f.size() > kOldEpisodeColumns && !absl::SimpleAtoi(f[25], &r->switches)) {
+    return bad("switches");
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
 absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     const std::string& text, const std::string& source) {
   std::vector<EpisodeRow> rows;
+  // Old 25-column rows are accepted only in a file whose header lacks
+  // `switches` (an old partial log, perhaps resumed by this version): in a
+  // new file a 25-field row is a line torn before its last column.
+  bool old_rows_allowed = true;
   int line_no = 0;
   for (absl::string_view raw : absl::StrSplit(text, '\n')) {
     ++line_no;
-    std::string line(raw);
-    if (line.empty() || (line_no == 1 && line.rfind("planner,", 0) == 0)) continue;
+    const std::string line(raw);
+    if (line.empty()) continue;
     const std::vector<std::string> f = SplitCsvLine(line);
-    auto bad = [&](const char* column) {
+    if (line_no == 1 && line.rfind("planner,", 0) == 0) {
+      old_rows_allowed = f.size() < kEpisodeColumns;
+      continue;
+    }
+    const std::string where = absl::StrCat(source, ":", line_no);
+    if (f.size() != kEpisodeColumns &&
+        !(old_rows_allowed && f.size() == kOldEpisodeColumns)) {
       return absl::InvalidArgumentError(absl::StrCat(
-          source, ":", line_no, ": bad value in column '", column, "'"));
-    };
-    if (f.size() != kEpisodeColumns) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          source, ":", line_no, ": expected ", kEpisodeColumns, " columns, got ",
-          f.size()));
+          where, ": expected ", kEpisodeColumns,
+          old_rows_allowed ? absl::StrCat(" (or ", kOldEpisodeColumns, ")")
+                           : "",
+          " columns, got ", f.size()));
     }
     EpisodeRow r;
-    r.planner = f[0];
-    r.map = f[1];
-    r.outcome = f[6];
-    r.planner_usage = f[16];
-    r.note = f[17];
-    if (!absl::SimpleAtoi(f[2], &r.agents)) return bad("agents");
-    if (!absl::SimpleAtoi(f[3], &r.world_index)) return bad("world_index");
-    if (!absl::SimpleAtoi(f[4], &r.episode)) return bad("episode");
-    if (!absl::SimpleAtoi(f[5], &r.seed)) return bad("seed");
-    if (!absl::SimpleAtoi(f[7], &r.collisions)) return bad("collisions");
-    if (!absl::SimpleAtoi(f[20], &r.static_collisions)) {
-      return bad("static_collisions");
-    }
-    if (!absl::SimpleAtod(f[8], &r.path_length_m)) return bad("path_length_m");
-    if (!absl::SimpleAtod(f[9], &r.travel_time_s)) return bad("travel_time_s");
-    if (!absl::SimpleAtoi(f[10], &r.planner_calls)) return bad("planner_calls");
-    if (!absl::SimpleAtod(f[11], &r.planner_ms_mean)) return bad("planner_ms_mean");
-    if (!absl::SimpleAtod(f[12], &r.planner_ms_p50)) return bad("planner_ms_p50");
-    if (!absl::SimpleAtod(f[13], &r.planner_ms_p95)) return bad("planner_ms_p95");
-    if (!absl::SimpleAtod(f[14], &r.iteration_ms_mean)) return bad("iteration_ms_mean");
-    if (!absl::SimpleAtod(f[15], &r.iteration_ms_p50)) return bad("iteration_ms_p50");
-    if (!ParseNumOrEmpty(f[21], &r.start_x_m)) return bad("start_x_m");
-    if (!ParseNumOrEmpty(f[22], &r.start_y_m)) return bad("start_y_m");
-    if (!ParseNumOrEmpty(f[23], &r.goal_x_m)) return bad("goal_x_m");
-    if (!ParseNumOrEmpty(f[24], &r.goal_y_m)) return bad("goal_y_m");
+    if (absl::Status s = ParseEpisodeFields(f, where, &r); !s.ok()) return s;
     rows.push_back(std::move(r));
   }
   return rows;
 }
 
+namespace {
+
+// Column names and widths of the terminal table; a negative width aligns
+// left. The last column (usage) is not padded: it may be long.
+struct TableColumn {
+  const char* name;
+  int width;
+};
+constexpr TableColumn kTableColumns[] = {
+    {"planner", -18}, {"map", -20},   {"agents", 6},   {"eps", 5},
+    {"success", -19}, {"coll/ep", 8}, {"coll/min", 8}, {"timeout", 8},
+    {"path_m", 8},    {"time_s", 8},  {"plan_p50", 9}, {"plan_p95", 9},
+    {"switch/ep", 9}, {"usage", 0}};
+
+std::string TableLine(const std::vector<std::string>& cells) {
+  std::string line;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const int width = kTableColumns[i].width;
+    const int pad = std::abs(width) - static_cast<int>(cells[i].size());
+    const std::string spaces(std::max(0, pad), ' ');
+    absl::StrAppend(&line, i > 0 ? " " : "", width < 0 ? "" : spaces, cells[i],
+                    width < 0 ? spaces : "");
+  }
+  return absl::StrCat(absl::StripTrailingAsciiWhitespace(line), "\n");
+}
+
+// "0.980 [0.930,0.994]": a rate with its 95% Wilson interval.
+std::string RateWithInterval(double rate, const RateInterval& interval) {
+  return absl::StrFormat("%.3f [%.3f,%.3f]", rate, interval.lo, interval.hi);
+}
+
+std::string OwnRow(const SummaryRow& s) {
+  return TableLine(
+      {s.planner, s.map, absl::StrCat(s.agents), absl::StrCat(s.episodes),
+       RateWithInterval(s.success_rate, {s.success_lo, s.success_hi}),
+       absl::StrFormat("%.3f", s.collisions_per_episode),
+       absl::StrFormat("%.3f", s.collisions_per_minute),
+       absl::StrFormat("%.3f", s.timeout_rate),
+       absl::StrFormat("%.2f", s.path_length_m),
+       absl::StrFormat("%.2f", s.travel_time_s),
+       absl::StrFormat("%.3f", s.planner_ms_p50),
+       absl::StrFormat("%.3f", s.planner_ms_p95),
+       absl::StrFormat("%.2f", s.switches_per_episode), s.planner_usage});
+}
+
+// reference_results.csv: map, agents, planner, success_rate,
+// collisions_per_episode, travel_time_s, distance_m,
+// local_planner_ms_per_call, share_drl. Each published cell has 100 episodes.
+constexpr size_t kReferenceColumns = 9;
+constexpr int kReferenceEpisodes = 100;
+// The agents of a map-level reference row (an empty agents field): numbers
+// published per map type only, shown under every agent count of the map.
+constexpr int kAnyAgents = -1;
+
+// (map, agents, planner) -> the row's fields, padded to kReferenceColumns.
+using ReferenceTable = std::map<std::tuple<std::string, int, std::string>,
+                                std::vector<std::string>>;
+
+ReferenceTable ParseReference(const std::string& csv) {
+  ReferenceTable table;
+  for (absl::string_view line : absl::StrSplit(csv, '\n')) {
+    std::vector<std::string> f = SplitCsvLine(std::string(line));
+    if (f.size() < 4) continue;
+    int agents = kAnyAgents;
+    // Non-empty and not an integer: the header.
+    if (!f[1].empty() && !absl::SimpleAtoi(f[1], &agents)) continue;
+    if (f.size() < kReferenceColumns) f.resize(kReferenceColumns);
+    const std::string map = f[0], planner = f[2];
+    table[{map, agents, planner}] = std::move(f);
+  }
+  return table;
+}
+
+// The cell's own row if published, else the map-level one; null if neither.
+const std::vector<std::string>* FindReference(const ReferenceTable& table,
+                                              const SummaryRow& s,
+                                              const std::string& planner) {
+  auto it = table.find({s.map, s.agents, planner});
+  if (it == table.end()) it = table.find({s.map, kAnyAgents, planner});
+  return it == table.end() ? nullptr : &it->second;
+}
+
+// (label, reference planner) pairs to print under a row of `planner`. Our
+// switching planners ("aio...") are compared with both of the original's
+// switches, whatever their own label.
+std::vector<std::pair<std::string, std::string>> ReferencesFor(
+    const std::string& planner) {
+  const bool switching = absl::StartsWith(planner, "aio");
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!switching || (planner != "aio_learned" && planner != "aio_rule")) {
+    out.push_back({"(original)", planner});
+  }
+  if (switching) {
+    out.push_back({"(orig. learned)", "aio_learned"});
+    out.push_back({"(orig. rule)", "aio_rule"});
+  }
+  return out;
+}
+
+std::string ReferenceRow(const std::string& label,
+                         const std::vector<std::string>& f) {
+  // The original reports travel time of successful episodes only: its
+  // collisions per minute are approximate ("~").
+  double coll = 0.0, time = 0.0, rate = 0.0, share_drl = 0.0;
+  std::string per_minute, success = f[3], usage;
+  if (absl::SimpleAtod(f[4], &coll) && absl::SimpleAtod(f[5], &time) &&
+      time > 0.0) {
+    per_minute = absl::StrFormat("~%.3f", 60.0 * coll / time);
+  }
+  if (absl::SimpleAtod(f[3], &rate)) {
+    const int successes =
+        static_cast<int>(std::lround(rate * kReferenceEpisodes));
+    success =
+        RateWithInterval(rate, WilsonInterval(successes, kReferenceEpisodes));
+  }
+  if (absl::SimpleAtod(f[8], &share_drl)) {
+    usage = absl::StrFormat("drl:%.2f", share_drl);
+  }
+  return TableLine({absl::StrCat("  ", label), "", f[1].empty() ? "map" : "",
+                    absl::StrCat(kReferenceEpisodes), success, f[4], per_minute,
+                    "", f[6], f[5], f[7], "", "", usage});
+}
+
+}  // namespace
+
 std::string FormatSummaryTable(const std::vector<SummaryRow>& rows,
                                const std::string& reference_csv) {
-  // (map, agents, planner) -> reference row fields.
-  std::map<std::tuple<std::string, int, std::string>, std::vector<std::string>>
-      reference;
-  for (absl::string_view line : absl::StrSplit(reference_csv, '\n')) {
-    const std::vector<std::string> f = SplitCsvLine(std::string(line));
-    int agents = 0;
-    if (f.size() < 8 || !absl::SimpleAtoi(f[1], &agents)) continue;
-    reference[{f[0], agents, f[2]}] = f;
-  }
-  std::string out = absl::StrFormat(
-      "%-16s %-20s %6s %5s %8s %8s %8s %8s %8s %8s %9s %9s\n", "planner", "map",
-      "agents", "eps", "success", "coll/ep", "coll/min", "timeout", "path_m",
-      "time_s", "plan_p50", "plan_p95");
+  const ReferenceTable reference = ParseReference(reference_csv);
+  std::vector<std::string> header;
+  for (const TableColumn& column : kTableColumns) header.push_back(column.name);
+  std::string out = TableLine(header);
   for (const SummaryRow& s : rows) {
-    absl::StrAppendFormat(
-        &out,
-        "%-16s %-20s %6d %5d %8.3f %8.3f %8.3f %8.3f %8.2f %8.2f %9.3f %9.3f\n",
-        s.planner, s.map, s.agents, s.episodes, s.success_rate,
-        s.collisions_per_episode, s.collisions_per_minute, s.timeout_rate,
-        s.path_length_m, s.travel_time_s, s.planner_ms_p50, s.planner_ms_p95);
-    auto it = reference.find({s.map, s.agents, s.planner});
-    if (it != reference.end()) {
-      const auto& f = it->second;
-      // The original reports travel time of successful episodes only:
-      // its collisions per minute are approximate ("~").
-      double coll = 0.0, time = 0.0;
-      std::string per_minute;
-      if (absl::SimpleAtod(f[4], &coll) && absl::SimpleAtod(f[5], &time) &&
-          time > 0.0) {
-        per_minute = absl::StrFormat("~%.3f", 60.0 * coll / time);
-      }
-      absl::StrAppendFormat(
-          &out, "  %-14s %-20s %6s %5s %8s %8s %8s %8s %8s %8s %9s\n",
-          "(original)", "", "", "100", f[3], f[4], per_minute, "", f[6], f[5],
-          f[7]);
+    out += OwnRow(s);
+    for (const auto& [label, planner] : ReferencesFor(s.planner)) {
+      const std::vector<std::string>* f = FindReference(reference, s, planner);
+      if (f != nullptr) out += ReferenceRow(label, *f);
     }
   }
   return out;

@@ -43,6 +43,9 @@ struct EpisodeRow {
   double start_y_m = std::nan("");
   double goal_x_m = std::nan("");
   double goal_y_m = std::nan("");
+  // How often the planner that produced the command changed during the
+  // episode (a switching planner's choices; a fixed planner has 0).
+  int switches = 0;
 };
 
 struct SummaryRow {
@@ -50,8 +53,14 @@ struct SummaryRow {
   std::string map;
   int agents = 0;
   int episodes = 0;
+  // Every rate comes with its 95% Wilson interval [lo, hi]: with ~100
+  // episodes a cell's rate is uncertain by several points.
   double success_rate = 0.0;
+  double success_lo = 0.0;
+  double success_hi = 1.0;
   double collision_free_rate = 0.0;
+  double collision_free_lo = 0.0;
+  double collision_free_hi = 1.0;
   double collisions_per_episode = 0.0;
   double static_collisions_per_episode = 0.0;  // with walls only
   // All collisions over all driving time (every episode, failed ones to
@@ -59,11 +68,21 @@ struct SummaryRow {
   // length.
   double collisions_per_minute = 0.0;
   double timeout_rate = 0.0;
+  double timeout_lo = 0.0;
+  double timeout_hi = 1.0;
   double path_length_m = 0.0;   // mean over successful episodes
   double travel_time_s = 0.0;   // mean over successful episodes
   double planner_ms_p50 = 0.0;  // median over episodes of per-episode p50
   double planner_ms_p95 = 0.0;  // median over episodes of per-episode p95
   double iteration_ms_p50 = 0.0;
+  double switches_per_episode = 0.0;  // mean over episodes
+  // Share of local-planner calls per planner over all episodes of the cell:
+  // each episode's planner_usage weighted by its planner_calls, in the same
+  // format with two decimals ("teb:0.81;drl:0.19"), names in order of first
+  // appearance, shares summing to exactly 1. Malformed entries (no colon, a
+  // share that is not a non-negative number) are skipped; "" when nothing
+  // valid with calls remains.
+  std::string planner_usage;
 };
 
 // Percentile (0..100) by linear interpolation; 0 for an empty input.
@@ -78,13 +97,18 @@ std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows);
 std::string SummaryToCsv(const std::vector<SummaryRow>& rows);
 
 // Parses an episodes.csv written by EpisodesToCsv (or the partial log).
+// Rows of the 25 columns before `switches` are accepted (switches = 0) unless
+// the header has the `switches` column, so that old partial logs resume.
 // InvalidArgument naming `source`, the line and the column on bad input.
 absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     const std::string& text, const std::string& source);
 
 // A fixed-width table for the terminal. When `reference_csv` text is given
 // (data/arena_eval/reference_results.csv), each row is followed by the
-// original system's numbers for the same (map, agents, planner), if any.
+// original system's numbers for the same (map, agents, planner), if any; a
+// reference row with an empty agents field holds for every agent count of
+// its map. Under a switching planner (label "aio...") the original's learned
+// switch ("aio_learned") and rule switch ("aio_rule") follow as well.
 std::string FormatSummaryTable(const std::vector<SummaryRow>& rows,
                                const std::string& reference_csv);
 

@@ -13,6 +13,7 @@ proto_library(
         "//planning/local/mpc:mpc_config_proto",
         "//planning/local/straight_line:straight_line_config_proto",
         "//planning/local/teb:teb_config_proto",
+        "//planning/switch:planner_switch_config_proto",
     ],
 )
 

@@ -118,6 +118,10 @@ absl::Status ValidateExperimentSpec(const proto::ExperimentSpec& spec,
   c.InRange("episode.collision_scan_range_m",
             spec.episode().collision_scan_range_m(), 0.0, l.range_max_m());
   c.InRange("episodes", spec.episodes(), 1, 10000000);
+  for (int p = 0; p < spec.planners_size(); ++p) {
+    c.InRange(absl::StrCat("planners[", p, "].episodes"),
+              spec.planners(p).episodes(), 0, 10000000);
+  }
   c.InRange("threads", spec.threads(), 0, 1024);
   c.NonNegative("variation.pedestrian_start_jitter_m",
                 spec.variation().pedestrian_start_jitter_m());

@@ -37,6 +37,13 @@ class ObstacleMotion {
                  double robot_radius_m);
 
   void Reset(const std::vector<ObstacleLayout>& layouts);
+  // Takes over `other`'s obstacles and their motion state; keeps this
+  // object's distance field (the same map, for a World's look-ahead copy).
+  void CopyStateFrom(const ObstacleMotion& other) {
+    const DistanceField* field = field_;
+    *this = other;
+    field_ = field;
+  }
 
   // Advances every obstacle by dt; time_s is the time at the step's start.
   void Advance(double dt, double time_s, const Vec2& robot_position,

@@ -160,6 +160,37 @@ absl::Status World::Reset(const EpisodeLayout& layout, uint64_t episode_seed) {
   return status_;
 }
 
+absl::Status World::CopyStateFrom(const World& other) {
+  if (other.model_->ngeom != model_->ngeom ||
+      other.obstacle_geom_.size() != obstacle_geom_.size() ||
+      other.walls_.size() != walls_.size() || other.substeps_ != substeps_) {
+    return absl::InvalidArgumentError(
+        "World::CopyStateFrom: the worlds differ in map, obstacles or timing");
+  }
+  mj_copyData(data_, model_, other.data_);
+  // The obstacle geoms and wall slots are moved in the model itself.
+  const int n = 3 * model_->ngeom;
+  std::copy(other.model_->geom_pos, other.model_->geom_pos + n, model_->geom_pos);
+  std::copy(other.model_->geom_size, other.model_->geom_size + n,
+            model_->geom_size);
+  std::copy(other.model_->geom_rbound, other.model_->geom_rbound + model_->ngeom,
+            model_->geom_rbound);
+  motion_.CopyStateFrom(other.motion_);
+  previous_positions_ = other.previous_positions_;
+  previous_velocities_ = other.previous_velocities_;
+  rng_ = other.rng_;
+  scan_ = other.scan_;
+  steps_ = other.steps_;
+  in_collision_ = other.in_collision_;
+  touched_ = other.touched_;
+  touched_static_ = other.touched_static_;
+  in_static_collision_ = other.in_static_collision_;
+  static_collision_count_ = other.static_collision_count_;
+  collision_count_ = other.collision_count_;
+  status_ = other.status_;
+  return absl::OkStatus();
+}
+
 void World::AssignWallSlots() {
   const double x = data_->qpos[qpos_adr_[0]], y = data_->qpos[qpos_adr_[1]];
   near_walls_.clear();

@@ -68,6 +68,14 @@ class World {
   // create a new World).
   absl::Status Reset(const EpisodeLayout& layout, uint64_t episode_seed);
 
+  // Makes this world an exact copy of `other`'s current state (MuJoCo
+  // state, pedestrians and their RNG, scan, counters), so that stepping
+  // both with the same commands gives bit-identical results: the oracle
+  // switch rolls candidates out in such a copy. Both must have been
+  // created from the same spec and map with the same obstacle count
+  // (else InvalidArgument).
+  absl::Status CopyStateFrom(const World& other);
+
   // One control period, then a new scan.
   void Step(const Twist& command);
   // One control period without the scan (call UpdateScan when needed).

@@ -32,6 +32,8 @@ cc_test(
         "//planning/local/mpc:mpc_planner",
         "//planning/local/straight_line:straight_line_planner",
         "//planning/local/teb:teb_planner",
+        "//planning/switch",
+        "//episode:oracle_switch",
         "//proto:experiment_spec_cc_proto",
         "//proto:experiment_spec_validation",
         "//proto:spec_conversions",

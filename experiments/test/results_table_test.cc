@@ -1,5 +1,12 @@
 #include "experiments/results_table.h"
 
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 
@@ -22,6 +29,31 @@ EpisodeRow Row(const std::string& planner, const std::string& outcome,
   r.planner_usage = "dwa:1";
   r.note = "has, comma and \"quote\"";
   return r;
+}
+
+// Column name -> value of data row `row` (0-based) of a CSV without quoted
+// commas.
+std::map<std::string, std::string> CsvRow(const std::string& csv, int row) {
+  const std::vector<std::string> lines =
+      absl::StrSplit(csv, '\n', absl::SkipEmpty());
+  const std::vector<std::string> names = absl::StrSplit(lines.at(0), ',');
+  const std::vector<std::string> values =
+      absl::StrSplit(lines.at(row + 1), ',');
+  std::map<std::string, std::string> out;
+  for (size_t i = 0; i < names.size() && i < values.size(); ++i) {
+    out[names[i]] = values[i];
+  }
+  return out;
+}
+
+// Drops the last field of every line: episodes.csv as written before the
+// `switches` column.
+std::string WithoutLastColumn(const std::string& csv) {
+  std::string out;
+  for (absl::string_view line : absl::StrSplit(csv, '\n', absl::SkipEmpty())) {
+    absl::StrAppend(&out, line.substr(0, line.rfind(',')), "\n");
+  }
+  return out;
 }
 
 TEST(PercentileTest, InterpolatesLinearly) {
@@ -58,6 +90,7 @@ TEST(EpisodesCsvTest, RoundTripsThroughText) {
   rows[0].start_y_m = -1.25;
   rows[0].goal_x_m = 20.0;
   rows[0].goal_y_m = 7.5;  // rows[1]: unknown (NaN)
+  rows[0].switches = 7;
   const std::string csv = EpisodesToCsv(rows);
   auto back = ParseEpisodesCsv(csv, "episodes.csv");
   ASSERT_TRUE(back.ok()) << back.status();
@@ -72,6 +105,8 @@ TEST(EpisodesCsvTest, RoundTripsThroughText) {
   EXPECT_DOUBLE_EQ((*back)[0].goal_x_m, 20.0);
   EXPECT_DOUBLE_EQ((*back)[0].goal_y_m, 7.5);
   EXPECT_TRUE(std::isnan((*back)[1].goal_x_m));
+  EXPECT_EQ((*back)[0].switches, 7);
+  EXPECT_EQ((*back)[1].switches, 0);
   // Merging shards = concatenating rows, then summarizing.
   EXPECT_EQ(SummarizeEpisodes(*back).size(), 2u);
 }
@@ -83,6 +118,221 @@ TEST(EpisodesCsvTest, BadCellNamesLineAndColumn) {
   ASSERT_FALSE(back.ok());
   EXPECT_THAT(std::string(back.status().message()), ::testing::HasSubstr("e.csv:2"));
   EXPECT_THAT(std::string(back.status().message()), ::testing::HasSubstr("agents"));
+}
+
+TEST(EpisodesCsvTest, SwitchesIsTheLastColumn) {
+  EpisodeRow r = Row("aio_rule", "success", 0, 1, 0.1);
+  r.switches = 12;
+  EXPECT_THAT(EpisodesCsvHeader(), ::testing::EndsWith(",goal_y_m,switches\n"));
+  EXPECT_THAT(EpisodeCsvLine(r), ::testing::EndsWith(",12\n"));
+}
+
+TEST(EpisodesCsvTest, OldRowsWithoutSwitchesParse) {
+  std::vector<EpisodeRow> rows = {Row("dwa", "success", 0, 10.5, 0.1),
+                                  Row("teb", "timeout", 3, 1.25, 0.7)};
+  rows[0].switches = 4;  // dropped with the column
+  rows[1].goal_y_m = 7.5;
+  const std::string old_csv = WithoutLastColumn(EpisodesToCsv(rows));
+  ASSERT_THAT(old_csv, ::testing::HasSubstr(",goal_y_m\n"));
+  auto back = ParseEpisodesCsv(old_csv, "old.csv");
+  ASSERT_TRUE(back.ok()) << back.status();
+  ASSERT_EQ(back->size(), 2u);
+  EXPECT_EQ((*back)[0].switches, 0);
+  EXPECT_EQ((*back)[1].collisions, 3);
+  EXPECT_DOUBLE_EQ((*back)[1].goal_y_m, 7.5);
+  // A resumed old log: old header and rows, then rows of this version.
+  auto mixed = ParseEpisodesCsv(old_csv + EpisodeCsvLine(rows[0]),
+                                "episodes.partial.csv");
+  ASSERT_TRUE(mixed.ok()) << mixed.status();
+  ASSERT_EQ(mixed->size(), 3u);
+  EXPECT_EQ((*mixed)[2].switches, 4);
+}
+
+TEST(EpisodesCsvTest, ShortRowUnderNewHeaderIsAnError) {
+  // Under a header with `switches`, a 25-field row is a torn line.
+  const EpisodeRow r = Row("dwa", "success", 0, 1, 0.1);
+  const std::string csv = EpisodesCsvHeader() + EpisodeCsvLine(r) +
+                          WithoutLastColumn(EpisodeCsvLine(r));
+  auto back = ParseEpisodesCsv(csv, "new.csv");
+  ASSERT_FALSE(back.ok());
+  EXPECT_THAT(std::string(back.status().message()),
+              ::testing::HasSubstr("new.csv:3: expected 26 columns, got 25"));
+}
+
+TEST(EpisodesCsvTest, BadSwitchesNamesLineAndColumn) {
+  std::string csv = EpisodesToCsv({Row("dwa", "success", 0, 1, 0.1)});
+  csv.replace(csv.rfind(",0\n"), 3, ",x\n");
+  auto back = ParseEpisodesCsv(csv, "e.csv");
+  ASSERT_FALSE(back.ok());
+  EXPECT_THAT(std::string(back.status().message()),
+              ::testing::HasSubstr("e.csv:2: bad value in column 'switches'"));
+}
+
+TEST(SummaryCsvTest, EveryRateHasItsWilsonInterval) {
+  // 10 episodes: 8 successes, 9 without collision, 2 timeouts.
+  std::vector<EpisodeRow> rows;
+  for (int i = 0; i < 10; ++i) {
+    rows.push_back(
+        Row("teb", i < 8 ? "success" : "timeout", i == 9 ? 1 : 0, 10, 0.1));
+  }
+  const std::string csv = SummaryToCsv(SummarizeEpisodes(rows));
+  EXPECT_THAT(csv,
+              ::testing::StartsWith(
+                  "planner,map,agents,episodes,success_rate,success_rate_lo,"
+                  "success_rate_hi,collision_free_rate,collision_free_rate_lo,"
+                  "collision_free_rate_hi,collisions_per_episode,timeout_rate,"
+                  "timeout_rate_lo,timeout_rate_hi,path_length_m,"));
+  auto c = CsvRow(csv, 0);
+  // Wilson 95%: 8/10 -> [0.4902, 0.9433], 9/10 -> [0.5958, 0.9821],
+  // 2/10 -> [0.0567, 0.5098] (the mirror image of 8/10).
+  EXPECT_EQ(c["success_rate"], "0.8000");
+  EXPECT_EQ(c["success_rate_lo"], "0.4902");
+  EXPECT_EQ(c["success_rate_hi"], "0.9433");
+  EXPECT_EQ(c["collision_free_rate"], "0.9000");
+  EXPECT_EQ(c["collision_free_rate_lo"], "0.5958");
+  EXPECT_EQ(c["collision_free_rate_hi"], "0.9821");
+  EXPECT_EQ(c["timeout_rate"], "0.2000");
+  EXPECT_EQ(c["timeout_rate_lo"], "0.0567");
+  EXPECT_EQ(c["timeout_rate_hi"], "0.5098");
+  EXPECT_EQ(c["planner_usage"], "dwa:1.00");
+}
+
+TEST(SummaryTest, SwitchesPerEpisodeIsTheMean) {
+  EpisodeRow a = Row("aio_rule", "success", 0, 10, 0.1);
+  EpisodeRow b = a;
+  a.switches = 3;
+  b.switches = 0;
+  const auto s = SummarizeEpisodes({a, b, b});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].switches_per_episode, 1.0);
+  EXPECT_THAT(SummaryToCsv(s), ::testing::HasSubstr(",1.0000,dwa:1.00\n"));
+}
+
+TEST(SummaryTest, PlannerUsageIsWeightedByCalls) {
+  EpisodeRow a = Row("aio_rule", "success", 0, 10, 0.1);
+  EpisodeRow b = a;
+  a.planner_calls = 100;
+  a.planner_usage = "teb:0.8;drl:0.2";
+  b.planner_calls = 200;
+  b.planner_usage = "drl:0.7;teb:0.3";
+  // teb: 80 + 60 = 140 of 300 calls (an unweighted mean would say 0.55).
+  const auto s = SummarizeEpisodes({a, b});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].planner_usage, "teb:0.47;drl:0.53");
+}
+
+TEST(SummaryTest, PlannerUsageSkipsMalformedEntries) {
+  EpisodeRow a = Row("aio_rule", "success", 0, 10, 0.1);
+  a.planner_usage = "teb:0.5;garbage;drl:abc;:0.2;mpc:-1;dwa:nan;mpc:0.5";
+  EpisodeRow no_calls = a;
+  no_calls.planner_calls = 0;  // e.g. an error episode: no weight
+  no_calls.planner_usage = "rlca:1";
+  EXPECT_EQ(SummarizeEpisodes({a, no_calls})[0].planner_usage,
+            "teb:0.50;mpc:0.50");
+  a.planner_usage = "nothing valid";
+  EXPECT_EQ(SummarizeEpisodes({a})[0].planner_usage, "");
+}
+
+TEST(SummaryTest, PlannerUsageSharesSumToOne) {
+  EpisodeRow a = Row("aio_rule", "success", 0, 10, 0.1);
+  a.planner_usage = "a:0.3333;b:0.3333;c:0.3334";
+  EpisodeRow b = a;
+  b.planner_usage = "c:0.005;d:0.995";
+  b.planner_calls = 7;
+  const std::string usage = SummarizeEpisodes({a, b})[0].planner_usage;
+  // Exact shares: a, b 3.333/17 = 0.196; c 3.369/17 = 0.198; d 6.965/17 =
+  // 0.410.
+  const std::map<std::string, double> exact = {{"a", 3.333 / 17},
+                                               {"b", 3.333 / 17},
+                                               {"c", 3.369 / 17},
+                                               {"d", 6.965 / 17}};
+  double sum = 0.0;
+  std::vector<std::string> names;
+  for (absl::string_view entry : absl::StrSplit(usage, ';')) {
+    const std::vector<std::string> kv = absl::StrSplit(entry, ':');
+    ASSERT_EQ(kv.size(), 2u) << usage;
+    double share = 0.0;
+    ASSERT_TRUE(absl::SimpleAtod(kv[1], &share)) << usage;
+    EXPECT_NEAR(share, exact.at(kv[0]), 0.01) << usage;
+    names.push_back(kv[0]);
+    sum += share;
+  }
+  EXPECT_NEAR(sum, 1.0, 0.011) << usage;
+  EXPECT_THAT(names, ::testing::ElementsAre("a", "b", "c", "d"));
+}
+
+TEST(SummaryTableTest, ShowsRateIntervalSwitchesAndUsage) {
+  std::vector<EpisodeRow> rows(10, Row("aio_rule", "success", 0, 10, 0.1));
+  rows[0].switches = 5;
+  rows[0].planner_usage = "teb:0.5;drl:0.5";
+  const std::string table = FormatSummaryTable(SummarizeEpisodes(rows), "");
+  EXPECT_THAT(table, ::testing::HasSubstr("switch/ep"));
+  EXPECT_THAT(table, ::testing::HasSubstr("usage"));
+  // 10/10: Wilson [10 / (10 + z^2), 1].
+  EXPECT_THAT(table, ::testing::HasSubstr(" 1.000 [0.722,1.000] "));
+  EXPECT_THAT(table,
+              ::testing::HasSubstr(" 0.50 teb:0.05;drl:0.05;dwa:0.90\n"));
+}
+
+constexpr char kReference[] =
+    "map,agents,planner,success_rate,collisions_per_episode,travel_time_s,"
+    "distance_m,local_planner_ms_per_call,share_drl\n"
+    "eval_indoor,10,teb,0.860,0.140,40.680,13.094,5.862,\n"
+    "eval_indoor,10,aio_learned,0.940,0.030,52.569,16.642,2.508,0.793\n"
+    "eval_indoor,,aio_rule,0.960,0.040,,,,\n";
+
+std::vector<std::string> TableLines(const std::string& planner,
+                                    const std::string& reference) {
+  EpisodeRow r = Row(planner, "success", 0, 10, 0.1);
+  r.agents = 10;
+  const std::string table =
+      FormatSummaryTable(SummarizeEpisodes({r}), reference);
+  return absl::StrSplit(table, '\n', absl::SkipEmpty());
+}
+
+TEST(SummaryTableTest, SwitchingPlannerShowsBothOriginalSwitches) {
+  const std::vector<std::string> lines = TableLines("aio_rule", kReference);
+  ASSERT_EQ(lines.size(), 4u) << absl::StrJoin(lines, "\n");
+  EXPECT_THAT(lines[1], ::testing::StartsWith("aio_rule "));
+  EXPECT_THAT(lines[2], ::testing::StartsWith("  (orig. learned)"));
+  EXPECT_THAT(lines[2], ::testing::HasSubstr("0.940 [0.875,0.972]"));
+  EXPECT_THAT(lines[2], ::testing::EndsWith(" drl:0.79"));
+  // The map-level rule row holds for any agent count; its agents say so.
+  EXPECT_THAT(lines[3], ::testing::StartsWith("  (orig. rule)"));
+  EXPECT_THAT(lines[3],
+              ::testing::HasSubstr(" map   100 0.960 [0.902,0.984]    0.040"));
+}
+
+TEST(SummaryTableTest, OtherSwitchingPlannersShowThemToo) {
+  const std::vector<std::string> lines = TableLines("aio_oracle", kReference);
+  ASSERT_EQ(lines.size(), 4u) << absl::StrJoin(lines, "\n");
+  EXPECT_THAT(lines[2], ::testing::StartsWith("  (orig. learned)"));
+  EXPECT_THAT(lines[3], ::testing::StartsWith("  (orig. rule)"));
+}
+
+TEST(SummaryTableTest, FixedPlannerShowsOnlyItsOwnOriginal) {
+  const std::vector<std::string> lines = TableLines("teb", kReference);
+  ASSERT_EQ(lines.size(), 3u) << absl::StrJoin(lines, "\n");
+  EXPECT_THAT(lines[2], ::testing::StartsWith("  (original)"));
+  EXPECT_THAT(lines[2], ::testing::HasSubstr("0.860 [0.779,0.915]"));
+  const std::string table = absl::StrJoin(lines, "\n");
+  EXPECT_THAT(table, ::testing::Not(::testing::HasSubstr("(orig. rule)")));
+  EXPECT_THAT(table, ::testing::Not(::testing::HasSubstr("(orig. learned)")));
+}
+
+TEST(SummaryTableTest, ShippedReferenceHasMapLevelRuleRows) {
+  std::ifstream file("data/arena_eval/reference_results.csv");
+  ASSERT_TRUE(file.good());
+  std::stringstream text;
+  text << file.rdbuf();
+  EpisodeRow r = Row("aio_rule", "success", 0, 10, 0.1);
+  r.map = "eval_outdoor";
+  r.agents = 20;
+  const std::string table =
+      FormatSummaryTable(SummarizeEpisodes({r}), text.str());
+  EXPECT_THAT(table, ::testing::HasSubstr("(orig. rule)"));
+  EXPECT_THAT(table, ::testing::HasSubstr("1.000 [0.963,1.000]    0.000"));
+  EXPECT_THAT(table, ::testing::HasSubstr("drl:0.77"));  // outdoor 20 learned
 }
 
 TEST(SummaryTableTest, ShowsReferenceRowsWhenPresent) {

@@ -49,6 +49,17 @@ class GlobalPlanScheduler {
 
   // New episode: forget the path and the clock.
   void Reset();
+  // Takes over `other`'s path, clock and counters (not its planner, which
+  // keeps no state between runs): a look-ahead copy of the navigation loop.
+  void CopyStateFrom(const GlobalPlanScheduler& other) {
+    path_ = other.path_;
+    last_result_ = other.last_result_;
+    ran_ = other.ran_;
+    last_run_s_ = other.last_run_s_;
+    last_goal_ = other.last_goal_;
+    num_plans_ = other.num_plans_;
+    num_failures_ = other.num_failures_;
+  }
 
  private:
   GlobalPlanScheduler(std::unique_ptr<GlobalPlanner> planner,

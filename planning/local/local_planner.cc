@@ -44,6 +44,7 @@ absl::StatusOr<LocalPlanResult> LocalPlanner::Plan(const LocalPlanInput& input) 
   const auto end = std::chrono::steady_clock::now();
   result.solve_ms =
       std::chrono::duration<double, std::milli>(end - start).count();
+  if (result.driven_by.empty()) result.driven_by = name_;
   return result;
 }
 

@@ -13,6 +13,7 @@
 //  - An infeasible problem is a result (termination kInfeasible with a safe
 //    command), not an error. Errors are for invalid input only.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@
 #include "perception/costmap.h"
 
 namespace aio {
+
+class WorldLookahead;  // planning/switch/world_lookahead.h
 
 // Everything a local planner may look at, for one call. Pointers are
 // borrowed for the duration of the call and must be non-null.
@@ -40,6 +43,16 @@ struct LocalPlanInput {
   // Dynamic obstacles known to the planner (tracked or, for CADRL-style
   // planners, ground truth from the simulator); may be empty.
   const std::vector<DynamicObstacle>* obstacles = nullptr;
+  // Optional (may be null): the static scan (rays against the known map
+  // from `pose`) and the dynamic scan computed from it, as the navigation
+  // stack makes them. A switching planner uses them for its observation
+  // and renders them itself when they are missing.
+  const Scan* static_scan = nullptr;
+  const Scan* dynamic_scan = nullptr;
+  // Optional (may be null): the simulated world this call is made in, for
+  // look-ahead switches (the oracle). Set by the episode loop; every other
+  // planner ignores it, and it is null inside a look-ahead rollout.
+  WorldLookahead* lookahead = nullptr;
 };
 
 enum class PlanTermination {
@@ -59,6 +72,11 @@ struct LocalPlanResult {
   PlanTermination termination = PlanTermination::kOk;
   double solve_ms = 0.0;  // wall time of DoPlan, filled by Plan()
   int iterations = 0;     // solver iterations / samples evaluated
+  // The planner that produced `command`: this planner's name(), or for a
+  // switching planner the name of the candidate that drove this call.
+  // Filled by Plan() when DoPlan leaves it empty; points into a planner
+  // that outlives the result.
+  absl::string_view driven_by;
 };
 
 class LocalPlanner {
@@ -71,6 +89,14 @@ class LocalPlanner {
 
   // Drops warm starts and internal state (new episode).
   virtual void Reset() {}
+  // The episode's seed, given after Reset(); planners that draw random
+  // numbers (the random switch) seed from it, all others ignore it.
+  virtual void Reseed(uint64_t /*episode_seed*/) {}
+
+  // A copy with the same configuration and internal state (warm starts,
+  // scan histories, switch state): what a look-ahead rollout drives so
+  // that this planner is left untouched.
+  virtual std::unique_ptr<LocalPlanner> Clone() const = 0;
 
   // The label used in results ("dwa", "teb", ...).
   const std::string& name() const { return name_; }

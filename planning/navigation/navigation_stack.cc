@@ -74,6 +74,9 @@ const NavigationFrame& NavigationStack::Update(
   f.input.subgoal = scheduler_.Subgoal(f.localized_pose, goal_);
   f.input.goal = goal_;
   f.input.obstacles = &obstacles_;
+  f.input.static_scan = &f.static_scan;
+  f.input.dynamic_scan = &f.dynamic_scan;
+  f.input.lookahead = nullptr;
   return f;
 }
 

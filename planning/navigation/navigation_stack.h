@@ -51,12 +51,22 @@ class NavigationStack {
   // New episode: forget the plan, set the goal, reseed localization noise.
   void Reset(const Pose2& goal, uint64_t seed);
 
+  // Takes over `other`'s localization RNG, plan and goal (a look-ahead
+  // copy of the loop); both must have been made from the same configs.
+  void CopyStateFrom(const NavigationStack& other) {
+    localizer_ = other.localizer_;
+    scheduler_.CopyStateFrom(other.scheduler_);
+    goal_ = other.goal_;
+  }
+
   // `obstacles` is copied into the frame (ground truth, for planners that
   // assume known agents).
   const NavigationFrame& Update(double time_s, const Pose2& true_pose,
                                 const Twist& velocity, const Scan& sensor_scan,
                                 const std::vector<DynamicObstacle>& obstacles);
 
+  // The frame of the last Update().
+  const NavigationFrame& frame() const { return frame_; }
   const Costmap& costmap() const { return *costmap_; }
   const GlobalPlanScheduler& scheduler() const { return scheduler_; }
   const Pose2& goal() const { return goal_; }

@@ -29,6 +29,9 @@ class CadrlPlanner : public LocalPlanner {
  public:
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<CadrlPlanner>(*this);
+  }
 
  private:
   CadrlPlanner(std::string name, const RobotModel& robot,

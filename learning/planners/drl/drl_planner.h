@@ -24,6 +24,9 @@ class DrlPlanner : public LocalPlanner {
  public:
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<DrlPlanner>(*this);
+  }
 
   void Reset() override { last_command_ = Twist(); }
 

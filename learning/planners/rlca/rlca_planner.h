@@ -32,6 +32,9 @@ class RlcaPlanner : public LocalPlanner {
  public:
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<RlcaPlanner>(*this);
+  }
 
   void Reset() override;
 

@@ -39,6 +39,9 @@ class DwaPlanner : public LocalPlanner {
   // weights or distances.
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<DwaPlanner>(*this);
+  }
 
  private:
   DwaPlanner(std::string name, const RobotModel& robot,

@@ -40,6 +40,9 @@ class MpcPlanner : public LocalPlanner {
   // InvalidArgument naming the field when config.mpc() is out of range.
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<MpcPlanner>(*this);
+  }
 
   void Reset() override {
     controls_.clear();

@@ -14,6 +14,9 @@ class StraightLinePlanner : public LocalPlanner {
  public:
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<StraightLinePlanner>(*this);
+  }
 
  private:
   StraightLinePlanner(std::string name, const RobotModel& robot,

@@ -34,6 +34,11 @@ struct TebSolveStats {
 class TebOptimizer {
  public:
   TebOptimizer(const planning::TebConfig& config, const RobotModel& robot);
+  // A copy shares nothing: the cost-function pool is scratch and starts
+  // empty.
+  TebOptimizer(const TebOptimizer& other)
+      : config_(other.config_), robot_(other.robot_) {}
+  TebOptimizer& operator=(const TebOptimizer&) = delete;
 
   TebSolveStats Optimize(const TebProblem& problem,
                          TimedElasticBand* band) const;

@@ -41,6 +41,9 @@ class TebPlanner : public LocalPlanner {
   // InvalidArgument naming the field when config.teb() is out of range.
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<TebPlanner>(*this);
+  }
 
   void Reset() override;
 

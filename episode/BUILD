@@ -1,0 +1,36 @@
+# episode/: the one episode loop (world + navigation stack + the driving
+# planner or switch + outcome) that the evaluation runner and the training
+# environments both step, and the oracle switch, which needs the world.
+# May use core, proto, sim, perception and planning; learning and
+# experiments use it.
+package(default_visibility = ["//visibility:public"])
+
+cc_library(
+    name = "episode_loop",
+    srcs = ["episode_loop.cc"],
+    hdrs = ["episode_loop.h"],
+    deps = [
+        "//core:status_macros",
+        "//perception:costmap",
+        "//perception:static_scan_renderer",
+        "//planning/local:local_planner",
+        "//planning/navigation:navigation_stack",
+        "//planning/switch:world_lookahead",
+        "//proto:experiment_spec_cc_proto",
+        "//sim",
+        "//third_party:absl",
+    ],
+)
+
+cc_library(
+    name = "oracle_switch",
+    srcs = ["oracle_switch.cc"],
+    hdrs = ["oracle_switch.h"],
+    alwayslink = True,
+    deps = [
+        "//planning/local:local_planner",
+        "//planning/switch:planner_switch",
+        "//planning/switch:world_lookahead",
+        "//third_party:absl",
+    ],
+)

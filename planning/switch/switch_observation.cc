@@ -1,0 +1,44 @@
+#include "planning/switch/switch_observation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aio {
+namespace {
+
+void Polar(const Pose2& pose, const Vec2& target, double* rho, double* theta) {
+  const Vec2 d = target - pose.position();
+  *rho = d.norm();
+  *theta = WrapAngle(std::atan2(d.y(), d.x()) - pose.theta);
+}
+
+}  // namespace
+
+SwitchObservation MakeSwitchObservation(const LocalPlanInput& input,
+                                        const Scan& static_scan,
+                                        const Scan& dynamic_scan) {
+  SwitchObservation o;
+  o.static_scan = &static_scan;
+  o.dynamic_scan = &dynamic_scan;
+  o.pose = input.pose;
+  o.goal = input.goal.position();
+  o.subgoal = input.subgoal.position();
+  o.velocity = input.velocity;
+  Polar(o.pose, o.goal, &o.goal_rho_m, &o.goal_theta_rad);
+  Polar(o.pose, o.subgoal, &o.subgoal_rho_m, &o.subgoal_theta_rad);
+  o.nearest_static_m = static_scan.range_max_m;
+  for (float r : static_scan.ranges) {
+    o.nearest_static_m = std::min<double>(o.nearest_static_m, r);
+  }
+  // The dynamic scan's "nothing dynamic" fill lies beyond range_max.
+  o.nearest_dynamic_m = dynamic_scan.ranges.empty()
+                            ? dynamic_scan.range_max_m
+                            : *std::min_element(dynamic_scan.ranges.begin(),
+                                                dynamic_scan.ranges.end());
+  for (float r : dynamic_scan.ranges) {
+    if (r <= dynamic_scan.range_max_m) ++o.dynamic_beams;
+  }
+  return o;
+}
+
+}  // namespace aio

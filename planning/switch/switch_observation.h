@@ -1,0 +1,39 @@
+#pragma once
+// The switch's view of one moment, as the paper defines it: the static
+// scan (rays against the known map from the localized pose), the dynamic
+// scan (eq. 1: the sensor beam where it differs from the static one, else
+// beyond range), the goal and subgoal in polar form and the velocity, plus
+// the scalar features rule switches test. The same function builds it in
+// deployment (SwitchingPlanner) and in training (learning/env), from the
+// navigation stack's frame.
+
+#include "core/geometry.h"
+#include "core/scan.h"
+#include "planning/local/local_planner.h"
+
+namespace aio {
+
+struct SwitchObservation {
+  // Borrowed from the caller for the duration of the decision.
+  const Scan* static_scan = nullptr;
+  const Scan* dynamic_scan = nullptr;
+  Pose2 pose;                    // localized, world frame
+  Vec2 goal = Vec2::Zero();      // world frame
+  Vec2 subgoal = Vec2::Zero();   // world frame
+  Twist velocity;                // body frame
+  // Polar form in the robot frame (rho m, theta rad in (-pi, pi]).
+  double goal_rho_m = 0, goal_theta_rad = 0;
+  double subgoal_rho_m = 0, subgoal_theta_rad = 0;
+  // Features.
+  double nearest_dynamic_m = 0;  // min of the dynamic scan
+  double nearest_static_m = 0;   // min of the static scan
+  int dynamic_beams = 0;         // dynamic beams within the lidar range
+};
+
+// Builds the observation of `input` with the given scans (which must
+// outlive it; both must be non-empty).
+SwitchObservation MakeSwitchObservation(const LocalPlanInput& input,
+                                        const Scan& static_scan,
+                                        const Scan& dynamic_scan);
+
+}  // namespace aio
