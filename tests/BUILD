@@ -44,3 +44,25 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# The training environment and the runner drive the identical episode.
+cc_test(
+    name = "training_matches_evaluation_test",
+    srcs = ["training_matches_evaluation_test.cc"],
+    data = [
+        "//data:arena_eval",
+        "//learning/models/drl:drl_policy",
+    ],
+    deps = [
+        "//episode:oracle_switch",
+        "//experiments:episode_runner",
+        "//learning/env:nav_env",
+        "//learning/planners/drl:drl_planner",
+        "//perception:costmap",
+        "//planning/local/teb:teb_planner",
+        "//planning/switch",
+        "//proto:text_spec",
+        "//third_party:absl",
+        "//third_party:gtest_main",
+    ],
+)

@@ -228,7 +228,7 @@ void BuildLocalObservation(const learning::ObservationSpec& spec,
 void BuildSwitchObservation(const learning::ObservationSpec& spec,
                             const learning::ObservationLayout& layout,
                             const RobotModel& robot,
-                            const SwitchObservationInput& in, float* out) {
+                            const SwitchObservation& in, float* out) {
   const int beams = layout.scan_sizes(0);
   PoolScan(*in.static_scan, beams, out);
   // The dynamic scan's "nothing here" fill is beyond range_max: pooling

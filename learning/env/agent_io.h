@@ -11,7 +11,9 @@
 // Agents: relative position and velocity in the robot frame, radius,
 // distance minus both radii, presence flag; sorted by that distance,
 // absent ones all zero.
-// Switch observation (SWITCH):
+// Switch observation (SWITCH): the vector form of the switch observation
+// (planning/switch/switch_observation.h, built by the same code in training
+// and in the switching planner):
 //   [static scan | dynamic scan | goal rho, theta | subgoal rho, theta |
 //    velocity v, w (opt.)]
 // rho is clipped to max_goal_distance_m; theta is in the robot frame,
@@ -26,6 +28,7 @@
 #include "core/scan.h"
 #include "learning/ppo/ppo_state.pb.h"
 #include "learning/train_spec.pb.h"
+#include "planning/switch/switch_observation.h"
 
 namespace aio {
 
@@ -104,19 +107,11 @@ void BuildLocalObservation(const learning::ObservationSpec& spec,
                            const RobotModel& robot,
                            const LocalObservationInput& in, float* out);
 
-struct SwitchObservationInput {
-  const Scan* static_scan = nullptr;
-  const Scan* dynamic_scan = nullptr;
-  Pose2 pose;
-  Vec2 subgoal = Vec2::Zero();
-  Vec2 goal = Vec2::Zero();
-  Twist velocity;
-};
 
 void BuildSwitchObservation(const learning::ObservationSpec& spec,
                             const learning::ObservationLayout& layout,
                             const RobotModel& robot,
-                            const SwitchObservationInput& in, float* out);
+                            const SwitchObservation& in, float* out);
 
 // Gaussian action (a0, a1) -> twist: each clipped to [-1, 1]; v = a0 v_max
 // for a0 >= 0 and -a0 v_min (backwards) below; w = a1 w_max.

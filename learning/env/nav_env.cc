@@ -19,6 +19,20 @@ namespace {
 constexpr uint64_t kMapSalt = 0x6d6170;      // "map"
 constexpr uint64_t kEpisodeSalt = 0x657073;  // "eps"
 
+double DistanceToPath(const Path2& path, const Vec2& p) {
+  if (path.empty()) return 0.0;
+  double best = (path[0].position() - p).norm();
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1].position(), b = path[i].position();
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t =
+        len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return best;
+}
+
 uint64_t EnvSeed(uint64_t seed, int env_index, uint64_t salt) {
   return MixSeed(MixSeed(seed, static_cast<uint64_t>(env_index) + 1), salt + 1);
 }
@@ -97,10 +111,6 @@ absl::Status NavEnv::Init() {
   ASSIGN_OR_RETURN(GlobalPlanScheduler sched,
                    GlobalPlanScheduler::Create(w.global_planner()));
   scheduler_.emplace(std::move(sched));
-  ASSIGN_OR_RETURN(Localizer loc, Localizer::Create(w.perception(), 0));
-  localizer_.emplace(std::move(loc));
-  ASSIGN_OR_RETURN(DynamicScan dyn, DynamicScan::Create(w.perception()));
-  dynamic_scan_.emplace(dyn);
   if (spec_.action().kind() == learning::ActionSpec::DISCRETE_PLANNER) {
     for (const auto& pc : w.planners()) {
       ASSIGN_OR_RETURN(std::unique_ptr<LocalPlanner> p,
@@ -122,45 +132,28 @@ absl::Status NavEnv::BuildMap(int64_t map_index, int stage) {
                    BuildWorldMap(staged.worlds(wi), staged, seed));
   ASSIGN_OR_RETURN(Costmap costmap,
                    Costmap::Create(map.grid, staged.perception()));
-  const auto& lidar = staged.lidar();
-  ASSIGN_OR_RETURN(
-      StaticScanRenderer renderer,
-      StaticScanRenderer::Create(
-          map.grid,
-          BeamLayout::FromSpan(lidar.num_beams(), lidar.angle_min_rad(),
-                               lidar.angle_span_rad(), lidar.range_max_m()),
-          staged.perception()));
+  loop_.reset();
   map_.emplace(std::move(map));
   costmap_.emplace(std::move(costmap));
-  static_renderer_.emplace(std::move(renderer));
-  world_.reset();
-  world_obstacles_ = -1;
+  ASSIGN_OR_RETURN(loop_, EpisodeLoop::Create(staged, &*map_, &*costmap_));
   map_index_ = map_index;
   map_stage_ = stage;
-  current_ = &staged_[stage];
   return absl::OkStatus();
 }
 
 absl::Status NavEnv::PlaceEpisode(uint64_t seed) {
   for (int attempt = 0; attempt < spec_.max_layout_attempts(); ++attempt) {
     const uint64_t s = MixSeed(seed, static_cast<uint64_t>(attempt));
-    absl::StatusOr<EpisodeLayout> layout =
-        SampleEpisodeLayout(*map_, *current_, s);
+    absl::StatusOr<EpisodeLayout> layout = loop_->SampleLayout(s);
     if (!layout.ok()) continue;
     const Pose2 goal{layout->goal.x(), layout->goal.y(), 0.0};
     scheduler_->Reset();
     scheduler_->Update(0.0, *costmap_, layout->robot_start, goal);
     if (!scheduler_->has_path()) continue;
-    const int n = static_cast<int>(layout->obstacles.size());
-    if (world_ != nullptr && world_obstacles_ == n) {
-      RETURN_IF_ERROR(world_->Reset(*layout, s));
-    } else {
-      ASSIGN_OR_RETURN(world_,
-                       World::Create(*current_, map_->grid, *layout, s));
-      world_obstacles_ = n;
-    }
-    goal_ = goal;
-    tracker_.emplace(*current_, *layout);
+    std::vector<LocalPlanner*> planners;
+    for (auto& p : planners_) planners.push_back(p.get());
+    RETURN_IF_ERROR(loop_->Reset(*layout, s, planners));
+    episode_seed_ = s;
     return absl::OkStatus();
   }
   return absl::FailedPreconditionError(absl::StrCat(
@@ -184,13 +177,9 @@ absl::Status NavEnv::Reset(int64_t episode, int stage) {
     map_index_ = -1;  // force a fresh map
   }
   RETURN_IF_ERROR(placed);
-  localizer_->Reseed(MixSeed(ep_seed, 0x6c6f63));
-  for (auto& p : planners_) p->Reset();
-  pose_ = localizer_->Localize(world_->robot_pose());
-  subgoal_ = scheduler_->Subgoal(pose_, goal_);
   if (scan_history_) {
     scan_history_->Clear();
-    scan_history_->Push(world_->scan());
+    scan_history_->Push(loop_->world().scan());
   }
   last_command_ = Twist();
   episode_return_ = 0.0;
@@ -201,85 +190,68 @@ absl::Status NavEnv::Reset(int64_t episode, int stage) {
 }
 
 void NavEnv::Observe(float* out) const {
+  const NavigationFrame& frame = loop_->Perceive();
   if (spec_.observation().kind() == learning::ObservationSpec::LOCAL_PLANNER) {
     LocalObservationInput in;
-    in.scan = &world_->scan();
-    in.pose = pose_;
-    in.subgoal = subgoal_.position();
-    in.goal = goal_.position();
+    in.scan = frame.input.scan;
+    in.pose = frame.input.pose;
+    in.subgoal = frame.input.subgoal.position();
+    in.goal = frame.input.goal.position();
     in.last_command = last_command_;
-    in.velocity = world_->robot_velocity();
+    in.velocity = frame.input.velocity;
     in.scan_history = scan_history_ ? &*scan_history_ : nullptr;
-    std::vector<DynamicObstacle> agents;
-    if (spec_.observation().nearest_agents() > 0) {
-      agents = world_->obstacles();
-      in.agents = &agents;
-    }
+    if (spec_.observation().nearest_agents() > 0) in.agents = frame.input.obstacles;
     BuildLocalObservation(spec_.observation(), layout_, robot_, in, out);
     return;
   }
-  Scan static_scan = static_renderer_->Render(pose_);
-  Scan dyn;
-  dynamic_scan_->Compute(world_->scan(), static_scan, &dyn).IgnoreError();
-  SwitchObservationInput in;
-  in.static_scan = &static_scan;
-  in.dynamic_scan = &dyn;
-  in.pose = pose_;
-  in.subgoal = subgoal_.position();
-  in.goal = goal_.position();
-  in.velocity = world_->robot_velocity();
+  const SwitchObservation in = MakeSwitchObservation(
+      frame.input, frame.static_scan, frame.dynamic_scan);
   BuildSwitchObservation(spec_.observation(), layout_, robot_, in, out);
 }
 
-Twist NavEnv::Command(const float* action) {
+// One control step: the selected planner drives (DISCRETE_PLANNER), or the
+// action is the command (CONTINUOUS_TWIST, then the RLCA safety policy).
+ControlStep NavEnv::ControlOnce(const float* action) {
   if (planners_.empty()) {
-    const Twist t = ActionToTwist(action, robot_);
-    if (!spec_.action().has_safety()) return t;
-    return ApplyRlcaSafety(spec_.action().safety(), world_->scan(), robot_, t)
-        .command;
+    const NavigationFrame& frame = loop_->Perceive();
+    Twist t = ActionToTwist(action, robot_);
+    if (spec_.action().has_safety()) {
+      t = ApplyRlcaSafety(spec_.action().safety(), *frame.input.scan, robot_, t)
+              .command;
+    }
+    return loop_->Act(t);
   }
   const int k = std::clamp(static_cast<int>(action[0]), 0,
                            static_cast<int>(planners_.size()) - 1);
-  const std::vector<DynamicObstacle> obstacles = world_->obstacles();
-  LocalPlanInput in;
-  in.time_s = world_->time_s();
-  in.pose = pose_;
-  in.velocity = world_->robot_velocity();
-  in.scan = &world_->scan();
-  in.costmap = &*costmap_;
-  in.global_path = &scheduler_->path();
-  in.subgoal = subgoal_;
-  in.goal = goal_;
-  in.obstacles = &obstacles;
-  absl::StatusOr<LocalPlanResult> r = planners_[k]->Plan(in);
-  if (!r.ok()) return Twist();
-  planner_ms_ += r->solve_ms;
+  absl::StatusOr<ControlStep> step = loop_->Step(*planners_[k]);
+  if (!step.ok()) return loop_->Act(Twist());  // invalid input: stand still
+  planner_ms_ += step->result.solve_ms;
   ++planner_calls_;
-  return r->command;
+  return *std::move(step);
 }
 
 EnvStepInfo NavEnv::Step(const float* action) {
   EnvStepInfo info;
   for (int k = 0; k < spec_.action().control_steps_per_decision(); ++k) {
-    const Twist cmd = Command(action);
-    const Vec2 prev = world_->robot_pose().position();
-    const int prev_collisions = world_->collision_count();
-    world_->Step(cmd);
-    if (scan_history_) scan_history_->Push(world_->scan());
-    const EpisodeOutcome outcome = tracker_->Update(*world_);
-    info.reward += ControlStepReward(cmd, prev, prev_collisions);
+    const NavigationFrame& frame = loop_->Perceive();
+    // The subgoal steered towards and the path before this step's replan.
+    const Vec2 subgoal = frame.input.subgoal.position();
+    const Path2 path = *frame.input.global_path;
+    const Vec2 prev = loop_->world().robot_pose().position();
+    const int prev_collisions = loop_->world().collision_count();
+    const ControlStep step = ControlOnce(action);
+    const Twist cmd = step.result.command;
+    if (scan_history_) scan_history_->Push(loop_->world().scan());
+    info.reward += ControlStepReward(cmd, prev, subgoal, path, prev_collisions);
     last_command_ = cmd;
-    pose_ = localizer_->Localize(world_->robot_pose());
-    scheduler_->Update(world_->time_s(), *costmap_, pose_, goal_);
-    subgoal_ = scheduler_->Subgoal(pose_, goal_);
-    if (!world_->status().ok() && outcome == EpisodeOutcome::kRunning) {
+    if (!loop_->world().status().ok() && step.outcome == EpisodeOutcome::kRunning) {
       info.done = true;  // MuJoCo failure: end the episode as a timeout
       info.outcome = EpisodeOutcome::kTimeout;
       break;
     }
-    if (outcome != EpisodeOutcome::kRunning) {
+    if (step.outcome != EpisodeOutcome::kRunning) {
       info.done = true;
-      info.outcome = outcome;
+      info.outcome = step.outcome;
       break;
     }
   }
@@ -288,51 +260,38 @@ EnvStepInfo NavEnv::Step(const float* action) {
   if (info.done) {
     info.episode_return = episode_return_;
     info.episode_steps = decisions_;
-    info.collisions = tracker_->collisions();
-    info.time_s = tracker_->time_s();
-    info.path_length_m = tracker_->path_length_m();
+    info.collisions = loop_->tracker().collisions();
+    info.time_s = loop_->tracker().time_s();
+    info.path_length_m = loop_->tracker().path_length_m();
     info.planner_ms = planner_ms_;
     info.planner_calls = planner_calls_;
   }
   return info;
 }
 
-double NavEnv::DistanceToPath(const Vec2& p) const {
-  const Path2& path = scheduler_->path();
-  if (path.empty()) return 0.0;
-  double best = (path[0].position() - p).norm();
-  for (size_t i = 1; i < path.size(); ++i) {
-    const Vec2 a = path[i - 1].position(), b = path[i].position();
-    const Vec2 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t =
-        len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + t * ab - p).norm());
-  }
-  return best;
-}
-
 // The reward terms of RewardSpec for one control step. The subgoal is the
 // one the agent steered towards (before this step's resampling).
 float NavEnv::ControlStepReward(const Twist& cmd, const Vec2& prev_position,
+                                const Vec2& subgoal, const Path2& path,
                                 int prev_collisions) {
+  const World& world = loop_->world();
   const learning::RewardSpec& r = spec_.reward();
-  const Vec2 now = world_->robot_pose().position();
+  const Vec2 now = world.robot_pose().position();
   double reward = r.step_penalty();
-  const double delta = (prev_position - subgoal_.position()).norm() -
-                       (now - subgoal_.position()).norm();
+  const double delta = (prev_position - subgoal).norm() -
+                       (now - subgoal).norm();
   reward += delta > 0 ? r.approach_reward_factor() * delta
                       : -r.approach_penalty_factor() * std::abs(delta);
-  const auto& ranges = world_->scan().ranges;
+  const auto& ranges = world.scan().ranges;
   const double min_beam =
       ranges.empty() ? 1e9 : *std::min_element(ranges.begin(), ranges.end());
   const bool unsafe = min_beam - robot_.radius_m < r.safe_clearance_m();
   if (unsafe) reward += r.safe_distance_penalty();
-  if (world_->collision_count() > prev_collisions) reward += r.collision();
+  if (world.collision_count() > prev_collisions) reward += r.collision();
   if (r.plan_distance_reward_factor() != 0 ||
       r.plan_distance_penalty_factor() != 0 || r.plan_follow_factor() != 0) {
-    const double d_prev = DistanceToPath(prev_position),
-                 d_now = DistanceToPath(now);
+    const double d_prev = DistanceToPath(path, prev_position),
+                 d_now = DistanceToPath(path, now);
     if (!unsafe) {
       const double dd = d_prev - d_now;
       reward += dd > 0 ? r.plan_distance_reward_factor() * dd
@@ -345,7 +304,7 @@ float NavEnv::ControlStepReward(const Twist& cmd, const Vec2& prev_position,
     reward -=
         r.abrupt_turn_factor() * std::pow(std::abs(cmd.w - last_command_.w), 4);
   }
-  switch (tracker_->outcome()) {
+  switch (loop_->tracker().outcome()) {
     case EpisodeOutcome::kSuccess:
       reward += r.goal_reached();
       break;

@@ -1,12 +1,16 @@
 #pragma once
-// NavEnv: one training environment over the MuJoCo world and the navigation
-// stack (costmap, global plan scheduler + subgoal sampler, localizer, and
-// for the switch the static/dynamic scans and the local planners).
+// NavEnv: one training environment over the episode loop
+// (episode/episode_loop.h: the MuJoCo world, the navigation stack and the
+// outcome tracking the evaluation runner steps too), adding what training
+// needs: maps and layouts drawn per episode, the curriculum, observations
+// and rewards.
 //
 // Contract:
 //  - Create validates the spec (InvalidArgument naming the field).
 //  - Reset(episode, stage) starts episode number `episode` of this env with
-//    curriculum `stage`. All randomness (map, layout, world noise) derives
+//    curriculum `stage`: EpisodeLoop::Reset with the layout drawn from
+//    episode_seed() — the same layout, world and navigation as the
+//    evaluation runner's episode of that seed on that map. All randomness (map, layout, world noise) derives
 //    from (spec.seed, env_index, episode, salt) only, so a run does not depend
 //    on which thread steps which env. A map is kept for episodes_per_map
 //    episodes (and redrawn when the stage changes). Layouts without a
@@ -33,10 +37,8 @@
 #include "learning/env/agent_io.h"
 #include "learning/ppo/ppo_state.pb.h"
 #include "learning/train_spec.pb.h"
+#include "episode/episode_loop.h"
 #include "perception/costmap.h"
-#include "perception/dynamic_scan.h"
-#include "perception/localizer.h"
-#include "perception/static_scan_renderer.h"
 #include "planning/global/global_plan_scheduler.h"
 #include "planning/local/local_planner.h"
 #include "sim/episode.h"
@@ -80,19 +82,22 @@ class NavEnv {
   void Observe(float* out) const;
   EnvStepInfo Step(const float* action);
 
-  const World& world() const { return *world_; }
-  const Pose2& subgoal() const { return subgoal_; }
-  const Pose2& goal() const { return goal_; }
+  const World& world() const { return loop_->world(); }
+  const EpisodeLoop& loop() const { return *loop_; }
+  // The seed of the current episode's layout and world (see Reset).
+  uint64_t episode_seed() const { return episode_seed_; }
+  // The map of the current episode.
+  const WorldMap& map() const { return *map_; }
 
  private:
   NavEnv(const learning::TrainSpec& spec, int env_index, uint64_t salt);
   absl::Status Init();
   absl::Status BuildMap(int64_t map_index, int stage);
   absl::Status PlaceEpisode(uint64_t seed);
-  Twist Command(const float* action);
+  ControlStep ControlOnce(const float* action);
   float ControlStepReward(const Twist& cmd, const Vec2& prev_position,
+                          const Vec2& subgoal, const Path2& path,
                           int prev_collisions);
-  double DistanceToPath(const Vec2& p) const;
 
   learning::TrainSpec spec_;
   int env_index_;
@@ -102,32 +107,25 @@ class NavEnv {
   int obs_size_ = 0;
   RobotModel robot_;
   std::vector<proto::ExperimentSpec> staged_;  // world spec per stage
-  const proto::ExperimentSpec* current_ = nullptr;
 
   // Per map.
   int64_t map_index_ = -1;
   int map_stage_ = -1;
   std::optional<WorldMap> map_;
   std::optional<Costmap> costmap_;
-  std::optional<StaticScanRenderer> static_renderer_;
-  std::unique_ptr<World> world_;
-  int world_obstacles_ = -1;
+  std::unique_ptr<EpisodeLoop> loop_;
 
   // Per env.
-  std::optional<GlobalPlanScheduler> scheduler_;
-  std::optional<Localizer> localizer_;
-  std::optional<DynamicScan> dynamic_scan_;
+  std::optional<GlobalPlanScheduler> scheduler_;  // layouts' path check
   std::vector<std::unique_ptr<LocalPlanner>> planners_;
 
   // Per episode.
-  std::optional<EpisodeTracker> tracker_;
-  Pose2 goal_, pose_, subgoal_;
+  uint64_t episode_seed_ = 0;
   Twist last_command_;
   double episode_return_ = 0.0;
   int decisions_ = 0;
   double planner_ms_ = 0.0;
   int planner_calls_ = 0;
-  Scan static_scan_, dyn_scan_;
   std::optional<ScanHistory> scan_history_;  // scan_history_frames > 1
 };
 

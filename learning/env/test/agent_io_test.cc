@@ -69,7 +69,7 @@ TEST(AgentIoTest, SwitchObservationKeepsNearestDynamicReturn) {
   st.ranges.assign(360, 2.0f);
   dyn.ranges.assign(360, 4.5f);
   dyn.ranges[3] = 1.0f;
-  SwitchObservationInput in;
+  SwitchObservation in;
   in.static_scan = &st;
   in.dynamic_scan = &dyn;
   in.goal = Vec2(3, 4);

@@ -1,0 +1,117 @@
+// The training environment and the evaluation runner step the same episode
+// loop: for the same spec, seed and planner they drive the identical
+// trajectory (pose at every control step, outcome, path length).
+
+#include <string>
+#include <vector>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_split.h"
+#include "experiments/episode_runner.h"
+#include "gtest/gtest.h"
+#include "learning/env/nav_env.h"
+#include "perception/costmap.h"
+#include "proto/text_spec.h"
+
+namespace aio {
+namespace {
+
+// A short arena episode (sampled start and goal, 5 pedestrians on the
+// original's clock) driven by one planner, one control step per decision.
+learning::TrainSpec Spec(const std::string& planner) {
+  learning::TrainSpec spec;
+  const std::string text = absl::StrFormat(R"pb(
+    seed: 7
+    episodes_per_map: 1
+    action { kind: DISCRETE_PLANNER control_steps_per_decision: 1 }
+    observation { kind: SWITCH }
+    world {
+      worlds {
+        arena_scenario {
+          json_path: "data/arena_eval/scenarios/eval_indoor_obs05.json"
+          sample_start_goal: true
+        }
+      }
+      obstacles { social_force { time_scale: 0.2 } }
+      episode { collision_scan_range_m: 0.355 min_start_goal_distance_m: 4 }
+      timing { episode_time_limit_s: 25 }
+      global_planner { astar {} replan_period_s: 1.0 subgoal_lookahead_m: 3.5 }
+      planners { %s }
+    }
+  )pb", planner);
+  const absl::Status s = ParseTextSpec(text, "identity_test", &spec);
+  EXPECT_TRUE(s.ok()) << s;
+  return spec;
+}
+
+// "x,y,theta" per control step, from the training environment.
+std::vector<std::string> EnvTrajectory(NavEnv& env, std::string* outcome) {
+  std::vector<std::string> poses;
+  const float action[1] = {0.0f};
+  for (int k = 0; k < 10000; ++k) {
+    const EnvStepInfo info = env.Step(action);
+    const Pose2 p = env.world().robot_pose();
+    poses.push_back(absl::StrFormat("%.4f,%.4f,%.4f", p.x, p.y, p.theta));
+    if (info.done) {
+      *outcome = EpisodeOutcomeName(info.outcome);
+      break;
+    }
+  }
+  return poses;
+}
+
+// The same columns from the runner's trajectory CSV.
+std::vector<std::string> RunnerTrajectory(const std::string& csv) {
+  std::vector<std::string> poses;
+  bool header = true;
+  for (absl::string_view line : absl::StrSplit(csv, '\n', absl::SkipEmpty())) {
+    if (header) {
+      header = false;
+      continue;
+    }
+    const std::vector<std::string> f = absl::StrSplit(line, ',');
+    poses.push_back(absl::StrCat(f[1], ",", f[2], ",", f[3]));
+  }
+  return poses;
+}
+
+void ExpectSameEpisode(const std::string& planner) {
+  const learning::TrainSpec spec = Spec(planner);
+  auto env = NavEnv::Create(spec, 0);
+  ASSERT_TRUE(env.ok()) << env.status();
+  ASSERT_TRUE((*env)->Reset(0, 0).ok());
+  std::string env_outcome;
+  const std::vector<std::string> trained = EnvTrajectory(**env, &env_outcome);
+  const double env_path = (*env)->loop().tracker().path_length_m();
+
+  auto costmap = Costmap::Create((*env)->map().grid, spec.world().perception());
+  ASSERT_TRUE(costmap.ok());
+  EpisodeContext ctx{&spec.world(), &(*env)->map(), &*costmap, 0, 5};
+  EpisodeRecording recording;
+  const EpisodeRow row = RunEpisode(ctx, spec.world().planners(0), 0,
+                                    (*env)->episode_seed(), &recording);
+  ASSERT_NE(row.outcome, "error") << row.note;
+  const std::vector<std::string> evaluated =
+      RunnerTrajectory(recording.trajectory_csv);
+
+  ASSERT_GT(trained.size(), 20u);
+  ASSERT_EQ(trained.size(), evaluated.size());
+  for (size_t k = 0; k < trained.size(); ++k) {
+    ASSERT_EQ(trained[k], evaluated[k]) << "control step " << k;
+  }
+  EXPECT_EQ(env_outcome, row.outcome);
+  EXPECT_DOUBLE_EQ(env_path, row.path_length_m);
+}
+
+TEST(TrainingMatchesEvaluation, TebTrajectoryIsIdentical) {
+  ExpectSameEpisode("teb {}");
+}
+
+TEST(TrainingMatchesEvaluation, RuleSwitchTrajectoryIsIdentical) {
+  ExpectSameEpisode(
+      "aio { switch { rule {} } candidates { teb {} } candidates { drl {} } }");
+}
+
+}  // namespace
+}  // namespace aio
