@@ -34,3 +34,20 @@ cc_library(
         "//third_party:absl",
     ],
 )
+
+cc_test(
+    name = "oracle_switch_test",
+    srcs = ["test/oracle_switch_test.cc"],
+    deps = [
+        ":episode_loop",
+        ":oracle_switch",
+        "//perception:costmap",
+        "//planning/local:local_planner_registry",
+        "//planning/local/dwa:dwa_planner",
+        "//planning/local/straight_line:straight_line_planner",
+        "//planning/switch",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)

@@ -39,6 +39,7 @@ absl::StatusOr<LocalPlanResult> LocalPlanner::Plan(const LocalPlanInput& input) 
       !std::isfinite(input.velocity.v) || !std::isfinite(input.velocity.w)) {
     return absl::InvalidArgumentError(name_ + ": non-finite pose or velocity");
   }
+  ++calls_;
   const auto start = std::chrono::steady_clock::now();
   LocalPlanResult result = DoPlan(input);
   const auto end = std::chrono::steady_clock::now();

@@ -100,6 +100,8 @@ class LocalPlanner {
 
   // The label used in results ("dwa", "teb", ...).
   const std::string& name() const { return name_; }
+  // Plan() calls that passed validation (a copy keeps its original's count).
+  int64_t calls() const { return calls_; }
   const RobotModel& robot() const { return robot_; }
 
  protected:
@@ -111,6 +113,7 @@ class LocalPlanner {
 
   std::string name_;
   RobotModel robot_;
+  int64_t calls_ = 0;
 };
 
 // Clamps a command to the robot's velocity limits and to what the

@@ -107,3 +107,14 @@ cc_library(
         ":switching_planner",
     ],
 )
+
+cc_test(
+    name = "rule_switch_test",
+    srcs = ["test/rule_switch_test.cc"],
+    deps = [
+        ":planner_switch",
+        ":rule_switch",
+        "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)

@@ -99,3 +99,24 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# The suite every planner switch passes (switch_conformance_test.cc).
+cc_test(
+    name = "switch_conformance_test",
+    srcs = ["switch_conformance_test.cc"],
+    data = ["//data:arena_eval"],
+    deps = [
+        "//episode:episode_loop",
+        "//episode:oracle_switch",
+        "//perception:costmap",
+        "//planning/local:local_planner_registry",
+        "//planning/local/dwa:dwa_planner",
+        "//planning/local/straight_line:straight_line_planner",
+        "//planning/switch",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
+        "//sim:world_map",
+        "//third_party:absl",
+        "//third_party:gtest_main",
+    ],
+)

@@ -1,0 +1,122 @@
+// The rule switch on hand-built scans: the original "simple all in one"
+// default, ordered general rules, and config errors that name the field.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "planning/switch/planner_switch.h"
+#include "proto/text_spec.h"
+
+namespace aio {
+namespace {
+
+Scan Uniform(float r) {
+  Scan s;
+  s.angle_increment_rad = 2 * M_PI / 360;
+  s.range_max_m = 3.5;
+  s.ranges.assign(360, r);
+  return s;
+}
+
+std::unique_ptr<PlannerSwitch> Make(const std::string& text,
+                                    const std::vector<std::string>& names) {
+  planning::PlannerSwitchConfig config;
+  EXPECT_TRUE(ParseTextSpec(text, "rule_switch_test", &config).ok()) << text;
+  auto s = CreatePlannerSwitch(config, names);
+  EXPECT_TRUE(s.ok()) << s.status();
+  return s.ok() ? std::move(*s) : nullptr;
+}
+
+// Chooses with a static scan of walls at `static_m` everywhere, and a
+// dynamic scan that sees one pedestrian at `dynamic_m` over `beams` beams.
+int Choose(PlannerSwitch& sw, double static_m, double dynamic_m, int beams,
+           Vec2 goal = Vec2(5, 0)) {
+  const Scan st = Uniform(static_m);
+  Scan dyn = Uniform(4.5f);  // range_max + 1: nothing dynamic
+  for (int i = 0; i < beams; ++i) dyn.ranges[10 + i] = dynamic_m;
+  LocalPlanInput input;
+  input.goal = Pose2{goal.x(), goal.y(), 0};
+  input.subgoal = input.goal;
+  const SwitchObservation obs = MakeSwitchObservation(input, st, dyn);
+  SwitchContext ctx;
+  ctx.observation = &obs;
+  ctx.input = &input;
+  absl::StatusOr<int> k = sw.Choose(ctx);
+  EXPECT_TRUE(k.ok()) << k.status();
+  return k.ok() ? *k : -1;
+}
+
+TEST(RuleSwitchTest, DefaultIsTheOriginalSimpleAllInOne) {
+  auto sw = Make("rule {}", {"teb", "drl"});
+  ASSERT_NE(sw, nullptr);
+  EXPECT_EQ(Choose(*sw, 3.0, 1.0, 5), 1);   // pedestrian within 1.1 m: DRL
+  EXPECT_EQ(Choose(*sw, 3.0, 1.09, 5), 1);
+  EXPECT_EQ(Choose(*sw, 3.0, 1.11, 5), 0);  // farther: TEB
+  EXPECT_EQ(Choose(*sw, 0.5, 3.0, 0), 0);   // walls close, nobody: TEB
+}
+
+TEST(RuleSwitchTest, FirstMatchingRuleWins) {
+  auto sw = Make(R"pb(rule {
+    rules {
+      all_of { feature: NEAREST_DYNAMIC_M op: LESS_EQUAL threshold: 0.6 }
+      use: "rlca"
+    }
+    rules {
+      all_of { feature: DYNAMIC_BEAMS op: GREATER_EQUAL threshold: 20 }
+      all_of { feature: GOAL_DISTANCE_M op: GREATER threshold: 2 }
+      use: "mpc"
+    }
+    rules {
+      all_of { feature: NEAREST_STATIC_M op: LESS threshold: 0.8 }
+      use: "dwa"
+    }
+    otherwise: "teb"
+  })pb", {"teb", "mpc", "dwa", "rlca"});
+  ASSERT_NE(sw, nullptr);
+  EXPECT_EQ(Choose(*sw, 3.0, 0.5, 30), 3);  // very close beats crowded
+  EXPECT_EQ(Choose(*sw, 3.0, 2.0, 30), 1);  // crowded, goal 5 m away
+  EXPECT_EQ(Choose(*sw, 3.0, 2.0, 30, Vec2(1, 0)), 0);  // goal near
+  EXPECT_EQ(Choose(*sw, 0.7, 2.0, 5), 2);   // narrow, few pedestrians
+  EXPECT_EQ(Choose(*sw, 3.0, 2.0, 5), 0);
+}
+
+TEST(RuleSwitchTest, ObservationFeatures) {
+  const Scan st = Uniform(2.0f);
+  Scan dyn = Uniform(4.5f);
+  dyn.ranges[7] = 1.3f;
+  dyn.ranges[8] = 3.5f;  // at range_max: a dynamic beam
+  LocalPlanInput input;
+  input.pose = Pose2{1, 1, M_PI / 2};
+  input.goal = Pose2{1, 4, 0};
+  input.subgoal = Pose2{2, 1, 0};
+  const SwitchObservation o = MakeSwitchObservation(input, st, dyn);
+  EXPECT_DOUBLE_EQ(o.nearest_static_m, 2.0);
+  EXPECT_FLOAT_EQ(o.nearest_dynamic_m, 1.3f);
+  EXPECT_EQ(o.dynamic_beams, 2);
+  EXPECT_DOUBLE_EQ(o.goal_rho_m, 3.0);
+  EXPECT_NEAR(o.goal_theta_rad, 0.0, 1e-12);
+  EXPECT_NEAR(o.subgoal_theta_rad, -M_PI / 2, 1e-12);
+}
+
+TEST(RuleSwitchTest, ErrorsNameTheFieldAndValue) {
+  planning::PlannerSwitchConfig config;
+  ASSERT_TRUE(ParseTextSpec("rule {}", "t", &config).ok());
+  auto s = CreatePlannerSwitch(config, {"teb", "mpc"});
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("rule.rules[0].use = \"drl\""),
+            std::string::npos) << s.status();
+  ASSERT_TRUE(ParseTextSpec("rule { rules { all_of { feature: DYNAMIC_BEAMS } "
+                            "use: \"teb\" } }", "t", &config).ok());
+  s = CreatePlannerSwitch(config, {"teb"});
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("rule.rules[0].all_of[0].threshold"),
+            std::string::npos) << s.status();
+  config.Clear();
+  s = CreatePlannerSwitch(config, {"teb"});
+  EXPECT_FALSE(s.ok());
+}
+
+}  // namespace
+}  // namespace aio
