@@ -113,3 +113,40 @@ cc_binary(
         "//third_party:absl_flags",
     ] + PLANNERS,
 )
+
+# What the switch costs per decision and per control iteration.
+cc_binary(
+    name = "switch_benchmark",
+    srcs = ["switch_benchmark.cc"],
+    data = [
+        "//data:arena_eval",
+        "//learning/models/drl:drl_policy",
+    ],
+    deps = [
+        ":results_table",
+        "//core:process_setup",
+        "//episode:episode_loop",
+        "//learning/env:agent_io",
+        "//learning/ppo:policy_model",
+        "//learning/ppo:ppo_agent",
+        "//perception:costmap",
+        "//planning/local:local_planner_registry",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
+        "//sim:world_map",
+        "//third_party:benchmark",
+    ] + PLANNERS,
+)
+
+# Merges episodes.csv files (shards, partial logs) and prints the summary.
+cc_binary(
+    name = "summarize",
+    srcs = ["summarize_main.cc"],
+    data = ["//data:arena_eval"],
+    deps = [
+        ":results_table",
+        "//core:file_io",
+        "//third_party:absl",
+        "//third_party:absl_flags",
+    ],
+)

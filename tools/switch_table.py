@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Markdown tables of a run's summary.csv for the README: success (95% Wilson
+interval) and collisions per episode per planner and cell, with the
+original's numbers (data/arena_eval/reference_results.csv) where they exist.
+
+  python3 tools/switch_table.py results/aio/summary.csv [planner ...]
+"""
+import csv
+import sys
+
+
+def main():
+    summary = list(csv.DictReader(open(sys.argv[1])))
+    planners = sys.argv[2:] or list(dict.fromkeys(r["planner"] for r in summary))
+    ref = {}
+    for r in csv.DictReader(open("data/arena_eval/reference_results.csv")):
+        ref[(r["map"], r["agents"], r["planner"])] = r
+    cells = list(dict.fromkeys((r["map"], r["agents"]) for r in summary))
+    rows = {(r["map"], r["agents"], r["planner"]): r for r in summary}
+    for metric, title in (("success_rate", "Success (95% interval) [episodes]"),
+                          ("collisions_per_episode", "Collisions per episode"),
+                          ("planner_usage", "Usage shares")):
+        print(f"{title}, ours:\n")
+        print("| map | agents | " + " | ".join(planners) +
+              " | orig. learned | orig. rule |")
+        print("|---|---|" + "---|" * (len(planners) + 2))
+        for m, a in cells:
+            out = []
+            for p in planners:
+                r = rows.get((m, a, p))
+                if r is None:
+                    out.append("")
+                elif metric == "success_rate":
+                    out.append(f"{float(r[metric]):.2f} ({float(r['success_rate_lo']):.2f}"
+                               f"–{float(r['success_rate_hi']):.2f}) [{r['episodes']}]")
+                elif metric == "planner_usage":
+                    out.append(r[metric].replace(";", " "))
+                else:
+                    out.append(f"{float(r[metric]):.3f}")
+            learned = ref.get((m, a, "aio_learned"))
+            rule = ref.get((m, "", "aio_rule"))
+            col = "share_drl" if metric == "planner_usage" else metric
+            fmt = (lambda v: f"drl:{float(v):.2f}") if metric == "planner_usage" else (
+                lambda v: f"{float(v):.2f}")
+            out.append(fmt(learned[col]) if learned and learned.get(col) else "")
+            out.append(fmt(rule[col]) if rule and rule.get(col) else "")
+            print(f"| {m.replace('eval_', '')} | {a} | " + " | ".join(out) + " |")
+        print()
+
+
+if __name__ == "__main__":
+    main()
