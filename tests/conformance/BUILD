@@ -120,3 +120,16 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_test(
+    name = "switching_planner_conformance_test",
+    srcs = ["switching_planner_conformance_test.cc"],
+    deps = [
+        ":local_planner_conformance",
+        "//learning/planners/drl:drl_planner",
+        "//planning/local/mpc:mpc_planner",
+        "//planning/local/teb:teb_planner",
+        "//planning/switch",
+        "//third_party:gtest_main",
+    ],
+)
