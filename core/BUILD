@@ -2,6 +2,11 @@
 package(default_visibility = ["//visibility:public"])
 
 cc_library(
+    name = "kind_registry",
+    hdrs = ["kind_registry.h"],
+)
+
+cc_library(
     name = "status_macros",
     hdrs = ["status_macros.h"],
     deps = ["//third_party:absl"],

@@ -83,12 +83,19 @@ constexpr char kRule[] =
     "name: \"aio_rule\" aio { switch { rule {} } candidates { teb { evasion "
     "{ horizon_s: 5 } } } candidates { drl {} } }";
 
+// The navigation frame 5 s into an episode driven by the rule switch: a
+// realistic observation to decide on.
+NavigationFrame FrameAfterFiveSeconds(Scene& scene, std::unique_ptr<LocalPlanner>* planner) {
+  *planner = MakePlanner(kRule, scene.spec);
+  scene.NextEpisode(planner->get());
+  for (int k = 0; k < 50; ++k) scene.loop->Step(**planner).IgnoreError();
+  return scene.loop->Perceive();
+}
+
 void BM_RuleDecision(benchmark::State& state) {
   Scene scene;
-  auto planner = MakePlanner(kRule, scene.spec);
-  scene.NextEpisode(planner.get());
-  for (int k = 0; k < 50; ++k) scene.loop->Step(*planner).IgnoreError();
-  const NavigationFrame frame = scene.loop->Perceive();
+  std::unique_ptr<LocalPlanner> planner;
+  const NavigationFrame frame = FrameAfterFiveSeconds(scene, &planner);
   auto sw = static_cast<SwitchingPlanner&>(*planner).planner_switch().Clone();
   for (auto _ : state) {
     const SwitchObservation obs =
@@ -105,10 +112,8 @@ BENCHMARK(BM_RuleDecision);
 // forward pass + argmax. Arg: beams per scan.
 void BM_LearnedSizeDecision(benchmark::State& state) {
   Scene scene;
-  auto planner = MakePlanner(kRule, scene.spec);
-  scene.NextEpisode(planner.get());
-  for (int k = 0; k < 50; ++k) scene.loop->Step(*planner).IgnoreError();
-  const NavigationFrame frame = scene.loop->Perceive();
+  std::unique_ptr<LocalPlanner> planner;
+  const NavigationFrame frame = FrameAfterFiveSeconds(scene, &planner);
   learning::ObservationSpec obs_spec;
   obs_spec.set_kind(learning::ObservationSpec::SWITCH);
   obs_spec.set_scan_beams(static_cast<int>(state.range(0)));

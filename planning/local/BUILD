@@ -21,6 +21,7 @@ cc_library(
         ":local_planner",
         "//core:robot_model",
         "//proto:local_planner_config_cc_proto",
+        "//core:kind_registry",
         "//third_party:absl",
     ],
 )

@@ -1,39 +1,21 @@
 #include "planning/local/local_planner_registry.h"
 
-#include <algorithm>
-#include <cstdio>
-#include <cstdlib>
-#include <map>
-
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "core/kind_registry.h"
 
 namespace aio {
 namespace {
 
-struct Entry {
-  std::string name;
-  LocalPlannerFactory factory;
-};
-
-std::map<int, Entry>& Registry() {
-  static auto* registry = new std::map<int, Entry>();
-  return *registry;
-}
+using Registry = KindRegistry<LocalPlannerFactory>;
 
 }  // namespace
 
 bool RegisterLocalPlanner(proto::LocalPlannerConfig::KindCase kind,
                           const std::string& default_name,
                           LocalPlannerFactory factory) {
-  auto [it, inserted] =
-      Registry().emplace(static_cast<int>(kind), Entry{default_name, factory});
-  if (!inserted) {
-    std::fprintf(stderr, "local planner '%s' registered twice\n",
-                 default_name.c_str());
-    std::abort();
-  }
-  return true;
+  return Registry::Get().Register(static_cast<int>(kind), default_name,
+                                  std::move(factory), "local planner");
 }
 
 absl::StatusOr<std::unique_ptr<LocalPlanner>> CreateLocalPlanner(
@@ -43,27 +25,26 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> CreateLocalPlanner(
         "planner '", config.name(), "': no planner kind set (one of: ",
         absl::StrJoin(RegisteredLocalPlanners(), ", "), ")"));
   }
-  auto it = Registry().find(static_cast<int>(config.kind_case()));
-  if (it == Registry().end()) {
+  const Registry::Entry* entry =
+      Registry::Get().Find(static_cast<int>(config.kind_case()));
+  if (entry == nullptr) {
     return absl::InvalidArgumentError(absl::StrCat(
         "planner kind ", static_cast<int>(config.kind_case()),
         " is not linked into this binary (linked: ",
         absl::StrJoin(RegisteredLocalPlanners(), ", "), ")"));
   }
-  return it->second.factory(config, robot);
+  return entry->factory(config, robot);
 }
 
 std::string LocalPlannerLabel(const proto::LocalPlannerConfig& config) {
   if (!config.name().empty()) return config.name();
-  auto it = Registry().find(static_cast<int>(config.kind_case()));
-  return it == Registry().end() ? "unknown" : it->second.name;
+  const Registry::Entry* entry =
+      Registry::Get().Find(static_cast<int>(config.kind_case()));
+  return entry == nullptr ? "unknown" : entry->name;
 }
 
 std::vector<std::string> RegisteredLocalPlanners() {
-  std::vector<std::string> names;
-  for (const auto& [kind, entry] : Registry()) names.push_back(entry.name);
-  std::sort(names.begin(), names.end());
-  return names;
+  return Registry::Get().Names();
 }
 
 }  // namespace aio

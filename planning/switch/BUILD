@@ -41,6 +41,7 @@ cc_library(
     deps = [
         ":planner_switch_config_cc_proto",
         ":switch_observation",
+        "//core:kind_registry",
         "//planning/local:local_planner",
         "//third_party:absl",
     ],

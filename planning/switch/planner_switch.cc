@@ -1,29 +1,16 @@
 #include "planning/switch/planner_switch.h"
 
-#include <cstdio>
-#include <cstdlib>
-#include <map>
-
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "core/kind_registry.h"
 
 namespace aio {
 namespace {
 
-struct Entry {
-  std::string name;
-  PlannerSwitchFactory factory;
-};
-
-std::map<int, Entry>& Registry() {
-  static auto* registry = new std::map<int, Entry>();
-  return *registry;
-}
+using Registry = KindRegistry<PlannerSwitchFactory>;
 
 std::string RegisteredNames() {
-  std::vector<std::string> names;
-  for (const auto& [kind, entry] : Registry()) names.push_back(entry.name);
-  return absl::StrJoin(names, ", ");
+  return absl::StrJoin(Registry::Get().Names(), ", ");
 }
 
 }  // namespace
@@ -49,11 +36,8 @@ absl::StatusOr<int> PlannerSwitch::Choose(const SwitchContext& context) {
 bool RegisterPlannerSwitch(planning::PlannerSwitchConfig::KindCase kind,
                            const std::string& name,
                            PlannerSwitchFactory factory) {
-  if (!Registry().emplace(static_cast<int>(kind), Entry{name, factory}).second) {
-    std::fprintf(stderr, "planner switch '%s' registered twice\n", name.c_str());
-    std::abort();
-  }
-  return true;
+  return Registry::Get().Register(static_cast<int>(kind), name,
+                                  std::move(factory), "planner switch");
 }
 
 absl::StatusOr<std::unique_ptr<PlannerSwitch>> CreatePlannerSwitch(
@@ -63,22 +47,24 @@ absl::StatusOr<std::unique_ptr<PlannerSwitch>> CreatePlannerSwitch(
     return absl::InvalidArgumentError(absl::StrCat(
         "switch: no kind set (one of: ", RegisteredNames(), ")"));
   }
-  auto it = Registry().find(static_cast<int>(config.kind_case()));
-  if (it == Registry().end()) {
+  const Registry::Entry* entry =
+      Registry::Get().Find(static_cast<int>(config.kind_case()));
+  if (entry == nullptr) {
     return absl::InvalidArgumentError(absl::StrCat(
         "switch kind ", static_cast<int>(config.kind_case()),
         " is not linked into this binary (linked: ", RegisteredNames(), ")"));
   }
   if (candidates.empty()) {
     return absl::InvalidArgumentError(
-        absl::StrCat(it->second.name, " switch: no candidates"));
+        absl::StrCat(entry->name, " switch: no candidates"));
   }
-  return it->second.factory(config, candidates);
+  return entry->factory(config, candidates);
 }
 
 std::string PlannerSwitchKindName(const planning::PlannerSwitchConfig& config) {
-  auto it = Registry().find(static_cast<int>(config.kind_case()));
-  return it == Registry().end() ? "unset" : it->second.name;
+  const Registry::Entry* entry =
+      Registry::Get().Find(static_cast<int>(config.kind_case()));
+  return entry == nullptr ? "unset" : entry->name;
 }
 
 absl::StatusOr<int> CandidateIndex(const std::vector<std::string>& candidates,
