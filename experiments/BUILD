@@ -150,3 +150,10 @@ cc_binary(
         "//third_party:absl_flags",
     ],
 )
+
+# Plots of a run: bazel run //experiments:plot -- --run=results/aio
+sh_binary(
+    name = "plot",
+    srcs = ["plot.sh"],
+    data = ["plot.py"],
+)

@@ -8,7 +8,7 @@ PACKAGES=(
   libmujoco-dev libceres-dev libompl-dev libabsl-dev libprotobuf-dev
   protobuf-compiler libeigen3-dev libgtest-dev libbenchmark-dev
   libtorch-dev libopenblas0-pthread libyaml-cpp-dev nlohmann-json3-dev
-  libpng-dev libtbb-dev libstb-dev
+  libpng-dev libtbb-dev libstb-dev python3-matplotlib
 )
 
 missing=()

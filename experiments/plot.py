@@ -1,0 +1,252 @@
+#!/usr/bin/env python3
+"""Plots of an evaluation run (the folder //experiments:run wrote):
+
+  bazel run //experiments:plot -- --run=results/aio
+
+writes PNG and PDF into RUN/plots/:
+  trajectories_<planner>.{png,pdf}  the recorded episodes (--trajectories=N)
+      of every cell on its map, the path coloured by the planner that drove
+      each step (the paper's figure), pedestrians' tracks in grey;
+  metrics_over_agents.{png,pdf}  success rate (95% Wilson interval) and
+      collisions per episode over the pedestrian count, per map, with the
+      original's published numbers dashed;
+  usage.{png,pdf}  planner-usage shares of every switching planner per cell.
+"""
+import argparse
+import csv
+import glob
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.image as mpimg  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+COLOURS = {"teb": "#1f77b4", "drl": "#d62728", "mpc": "#2ca02c",
+           "dwa": "#9467bd", "rlca": "#ff7f0e", "cadrl": "#8c564b",
+           "straight_line": "#7f7f7f", "aio_rule": "#e7298a",
+           "aio_oracle": "#e6ab02", "aio_random": "#999999",
+           "aio_rule_wide": "#17becf", "aio_rule_mpc": "#1b9e77"}
+FALLBACK = ["#bcbd22", "#393b79", "#e377c2", "#637939"]
+
+
+def colour(name, _cache={}):
+    if name in COLOURS:
+        return COLOURS[name]
+    return _cache.setdefault(name, FALLBACK[len(_cache) % len(FALLBACK)])
+
+
+def workspace_path(path):
+    base = os.environ.get("BUILD_WORKING_DIRECTORY", os.getcwd())
+    return path if os.path.isabs(path) else os.path.join(base, path)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def load_map(root, name):
+    """(image, extent) of data/arena_eval/maps/<name>/map.yaml, or None."""
+    yaml = os.path.join(root, "data/arena_eval/maps", name, "map.yaml")
+    if not os.path.exists(yaml):
+        return None
+    fields = dict(re.findall(r"^(\w+):\s*(.+)$", open(yaml).read(), re.M))
+    image = mpimg.imread(os.path.join(os.path.dirname(yaml), fields["image"].strip()))
+    res = float(fields["resolution"])
+    ox, oy = [float(v) for v in fields["origin"].strip("[] ").split(",")[:2]]
+    h, w = image.shape[:2]
+    return image, (ox, ox + w * res, oy, oy + h * res)
+
+
+def save(fig, out_dir, stem):
+    for ext in ("png", "pdf"):
+        fig.savefig(os.path.join(out_dir, f"{stem}.{ext}"), dpi=150,
+                    bbox_inches="tight")
+    plt.close(fig)
+    print(f"  {stem}.png / .pdf")
+
+
+def episode_goals(run):
+    path = os.path.join(run, "episodes.csv")
+    goals = {}
+    if os.path.exists(path):
+        for r in read_csv(path):
+            if r.get("goal_x_m"):
+                goals[(r["planner"], int(r["world_index"]), int(r["episode"]))] = (
+                    float(r["goal_x_m"]), float(r["goal_y_m"]))
+    return goals
+
+
+def plot_trajectories(run, root, out_dir):
+    goals = episode_goals(run)
+    files = sorted(f for f in glob.glob(os.path.join(run, "trajectories", "*.csv"))
+                   if not f.endswith("_agents.csv"))
+    pattern = re.compile(r"(.+)_w(\d+)_(.+)_(\d+)_e(\d+)\.csv$")
+    by_planner = {}
+    for f in files:
+        m = pattern.match(os.path.basename(f))
+        if m:
+            by_planner.setdefault(m.group(1), []).append(
+                (int(m.group(2)), m.group(3), int(m.group(4)), int(m.group(5)), f))
+    for planner, entries in by_planner.items():
+        cells = sorted({(w, name, agents) for w, name, agents, _, _ in entries})
+        cols = min(3, len(cells))
+        rows = (len(cells) + cols - 1) // cols
+        fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.2 * rows),
+                                 squeeze=False)
+        drivers = set()
+        for ax, cell in zip(axes.flat, cells):
+            background = load_map(root, cell[1])
+            if background:
+                ax.imshow(background[0], extent=background[1], cmap="gray",
+                          origin="upper")
+            for w, name, agents, episode, f in entries:
+                if (w, name, agents) != cell:
+                    continue
+                drivers |= draw_episode(ax, f, goals.get((planner, w, episode)))
+            ax.set_title(f"{cell[1]}, {cell[2]} pedestrians", fontsize=9)
+            ax.set_aspect("equal")
+            ax.tick_params(labelsize=7)
+        for ax in list(axes.flat)[len(cells):]:
+            ax.axis("off")
+        handles = [plt.Line2D([], [], color=colour(d), lw=2, label=d)
+                   for d in sorted(drivers)]
+        handles += [plt.Line2D([], [], color="0.6", lw=0.8, label="pedestrians"),
+                    plt.Line2D([], [], color="k", marker="o", ls="", label="start"),
+                    plt.Line2D([], [], color="k", marker="x", ls="", label="end"),
+                    plt.Line2D([], [], color="k", marker="*", ms=10, ls="", label="goal")]
+        fig.legend(handles=handles, loc="lower center", ncol=len(handles),
+                   fontsize=8, frameon=False)
+        fig.suptitle(f"{planner}: path coloured by the planner driving", fontsize=11)
+        save(fig, out_dir, f"trajectories_{planner}")
+
+
+def draw_episode(ax, path, goal):
+    rows = read_csv(path)
+    if not rows:
+        return set()
+    agents = path[:-4] + "_agents.csv"
+    if os.path.exists(agents):
+        tracks = {}
+        for r in read_csv(agents):
+            tracks.setdefault(r["agent"], []).append((float(r["x_m"]), float(r["y_m"])))
+        for t in tracks.values():
+            ax.plot([p[0] for p in t], [p[1] for p in t], color="0.6", lw=0.6)
+    xy = [(float(r["x_m"]), float(r["y_m"])) for r in rows]
+    segments = [[xy[k - 1], xy[k]] for k in range(1, len(xy))]
+    colours = [colour(rows[k]["planner"]) for k in range(1, len(xy))]
+    ax.add_collection(LineCollection(segments, colors=colours, linewidths=1.8))
+    ax.plot(*xy[0], "ko", ms=4)
+    ax.plot(*xy[-1], "kx", ms=6)
+    if goal:
+        ax.plot(*goal, "k*", ms=9)
+    return {r["planner"] for r in rows}
+
+
+def reference_line(ax, reference, m, planner, metric, **kw):
+    rows = sorted((r for r in reference if r["map"] == m and r["planner"] == planner
+                   and r["agents"] and r.get(metric)), key=lambda r: int(r["agents"]))
+    if rows:
+        ax.plot([int(r["agents"]) for r in rows], [float(r[metric]) for r in rows], **kw)
+    level = [r for r in reference if r["map"] == m and r["planner"] == planner
+             and not r["agents"] and r.get(metric)]
+    if level:
+        ax.axhline(float(level[0][metric]), **kw)
+
+
+def plot_metrics(run, root, out_dir):
+    summary = read_csv(os.path.join(run, "summary.csv"))
+    ref_path = os.path.join(root, "data/arena_eval/reference_results.csv")
+    reference = read_csv(ref_path) if os.path.exists(ref_path) else []
+    maps = list(dict.fromkeys(r["map"] for r in summary))
+    planners = list(dict.fromkeys(r["planner"] for r in summary))
+    fig, axes = plt.subplots(2, len(maps), figsize=(6 * len(maps), 8), squeeze=False)
+    for j, m in enumerate(maps):
+        for i, (metric, label) in enumerate((("success_rate", "success rate"),
+                                             ("collisions_per_episode", "collisions / episode"))):
+            ax = axes[i][j]
+            for p in planners:
+                rows = sorted((r for r in summary if r["map"] == m and r["planner"] == p),
+                              key=lambda r: int(r["agents"]))
+                if not rows:
+                    continue
+                x = [int(r["agents"]) for r in rows]
+                y = [float(r[metric]) for r in rows]
+                switch = p.startswith("aio")
+                kw = dict(color=colour(p), marker="o" if switch else ".", ms=5,
+                          lw=2.2 if switch else 1.0, label=p)
+                if metric == "success_rate":
+                    lo = [v - float(r["success_rate_lo"]) for v, r in zip(y, rows)]
+                    hi = [float(r["success_rate_hi"]) - v for v, r in zip(y, rows)]
+                    ax.errorbar(x, y, yerr=[lo, hi], capsize=2, **kw)
+                else:
+                    ax.plot(x, y, **kw)
+                reference_line(ax, reference, m, p, metric, color=colour(p), ls="--",
+                               lw=0.8, alpha=0.6)
+            reference_line(ax, reference, m, "aio_learned", metric, color="k", ls="--",
+                           lw=1.4, label="original learned switch")
+            reference_line(ax, reference, m, "aio_rule", metric, color="k", ls=":",
+                           lw=1.4, label="original rule switch (map-level)")
+            ax.set_title(f"{m}: {label}", fontsize=10)
+            ax.set_xlabel("pedestrians")
+            ax.set_xticks(sorted({int(r["agents"]) for r in summary}))
+            ax.grid(alpha=0.3)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    fig.suptitle("ours (solid; switches thick, 95% Wilson intervals on success) and the "
+                 "original's published numbers (dashed)", fontsize=10)
+    fig.tight_layout()
+    save(fig, out_dir, "metrics_over_agents")
+
+
+def plot_usage(run, out_dir):
+    summary = [r for r in read_csv(os.path.join(run, "summary.csv"))
+               if r["planner"].startswith("aio") and r.get("planner_usage")]
+    if not summary:
+        return
+    order = {p: k for k, p in enumerate(dict.fromkeys(r["planner"] for r in summary))}
+    summary.sort(key=lambda r: (order[r["planner"]], r["map"], int(r["agents"])))
+    labels, shares = [], []
+    for r in summary:
+        labels.append(f"{r['planner']}\n{r['map'].replace('eval_', '')} {r['agents']}")
+        shares.append(dict((kv.split(":")[0], float(kv.split(":")[1]))
+                           for kv in r["planner_usage"].split(";") if ":" in kv))
+    names = list(dict.fromkeys(n for s in shares for n in s))
+    fig, ax = plt.subplots(figsize=(max(6, 0.5 * len(labels)), 4))
+    bottom = [0.0] * len(labels)
+    for n in names:
+        v = [s.get(n, 0.0) for s in shares]
+        ax.bar(range(len(labels)), v, bottom=bottom, color=colour(n), label=n)
+        bottom = [b + x for b, x in zip(bottom, v)]
+    ax.set_xticks(range(len(labels)))
+    ax.set_xticklabels(labels, rotation=90, fontsize=6)
+    ax.set_ylabel("share of control steps")
+    ax.legend(fontsize=7, bbox_to_anchor=(1.0, 1.0), loc="upper left")
+    ax.set_title("planner usage of the switching planners", fontsize=10)
+    save(fig, out_dir, "usage")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--run", required=True, help="results folder of a run")
+    args = parser.parse_args()
+    run = workspace_path(args.run)
+    if not os.path.exists(os.path.join(run, "summary.csv")):
+        sys.exit(f"error: {run}/summary.csv not found (a finished run, or "
+                 "//experiments:summarize --out=DIR of a partial one)")
+    root = os.environ.get("BUILD_WORKSPACE_DIRECTORY", os.getcwd())
+    out_dir = os.path.join(run, "plots")
+    os.makedirs(out_dir, exist_ok=True)
+    print(f"plots -> {out_dir}")
+    plot_trajectories(run, root, out_dir)
+    plot_metrics(run, root, out_dir)
+    plot_usage(run, out_dir)
+
+
+if __name__ == "__main__":
+    main()
