@@ -157,3 +157,36 @@ sh_binary(
     srcs = ["plot.sh"],
     data = ["plot.py"],
 )
+
+cc_library(
+    name = "paired_comparison",
+    srcs = ["paired_comparison.cc"],
+    hdrs = ["paired_comparison.h"],
+    deps = [
+        ":results_table",
+        ":statistics",
+        "//third_party:absl",
+    ],
+)
+
+cc_test(
+    name = "paired_comparison_test",
+    srcs = ["test/paired_comparison_test.cc"],
+    deps = [
+        ":paired_comparison",
+        "//third_party:gtest_main",
+    ],
+)
+
+# Paired comparison of planners (within a run or across runs).
+cc_binary(
+    name = "compare",
+    srcs = ["compare_main.cc"],
+    deps = [
+        ":paired_comparison",
+        ":results_table",
+        "//core:file_io",
+        "//third_party:absl",
+        "//third_party:absl_flags",
+    ],
+)

@@ -66,3 +66,41 @@ TEST(WilsonIntervalTest, ClampsSuccessesToTrials) {
 
 }  // namespace
 }  // namespace aio
+
+namespace aio {
+namespace {
+
+TEST(McNemarExactTest, HandComputedCases) {
+  EXPECT_DOUBLE_EQ(McNemarExactP(0, 0), 1.0);
+  EXPECT_NEAR(McNemarExactP(5, 0), 2.0 / 32.0, 1e-12);         // 2 * (1/2)^5
+  EXPECT_NEAR(McNemarExactP(0, 5), 2.0 / 32.0, 1e-12);         // symmetric
+  EXPECT_NEAR(McNemarExactP(10, 2), 2.0 * 79.0 / 4096.0, 1e-12);  // 1+12+66
+  EXPECT_DOUBLE_EQ(McNemarExactP(3, 3), 1.0);                  // capped
+  EXPECT_LT(McNemarExactP(40, 10), 1e-4);
+}
+
+TEST(PairedBootstrapTest, ConstantDifferencesHaveNoSpread) {
+  const MeanInterval m = PairedBootstrap({0.5, 0.5, 0.5}, 1);
+  EXPECT_DOUBLE_EQ(m.mean, 0.5);
+  EXPECT_DOUBLE_EQ(m.lo, 0.5);
+  EXPECT_DOUBLE_EQ(m.hi, 0.5);
+}
+
+TEST(PairedBootstrapTest, IntervalCoversTheMeanAndIsSeeded) {
+  std::vector<double> d;
+  for (int i = 0; i < 200; ++i) d.push_back(i % 2);  // mean 0.5, sd 0.5
+  const MeanInterval a = PairedBootstrap(d, 7);
+  const MeanInterval b = PairedBootstrap(d, 7);
+  EXPECT_DOUBLE_EQ(a.mean, 0.5);
+  EXPECT_LT(a.lo, 0.5);
+  EXPECT_GT(a.hi, 0.5);
+  // Normal approximation: 0.5 +- 1.96 * 0.5 / sqrt(200) = 0.5 +- 0.069.
+  EXPECT_NEAR(a.lo, 0.431, 0.02);
+  EXPECT_NEAR(a.hi, 0.569, 0.02);
+  EXPECT_DOUBLE_EQ(a.lo, b.lo);
+  EXPECT_DOUBLE_EQ(a.hi, b.hi);
+  EXPECT_DOUBLE_EQ(PairedBootstrap({}, 1).mean, 0.0);
+}
+
+}  // namespace
+}  // namespace aio
