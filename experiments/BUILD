@@ -190,3 +190,20 @@ cc_binary(
         "//third_party:absl_flags",
     ],
 )
+
+sh_test(
+    name = "plot_test",
+    srcs = ["test/plot_test.sh"],
+    args = [
+        "$(location :run)",
+        "$(location :plot)",
+        "experiments/test/testdata/plot_run.textproto",
+    ],
+    data = [
+        ":plot",
+        ":plot.py",
+        ":run",
+        "test/testdata/plot_run.textproto",
+        "//data:arena_eval",
+    ],
+)

@@ -7,10 +7,12 @@ writes PNG and PDF into RUN/plots/:
   trajectories_<planner>.{png,pdf}  the recorded episodes (--trajectories=N)
       of every cell on its map, the path coloured by the planner that drove
       each step (the paper's figure), pedestrians' tracks in grey;
-  metrics_over_agents.{png,pdf}  success rate (95% Wilson interval) and
-      collisions per episode over the pedestrian count, per map, with the
-      original's published numbers dashed;
-  usage.{png,pdf}  planner-usage shares of every switching planner per cell.
+  metrics_over_agents.{png,pdf}  success rate (95% Wilson interval),
+      collisions per episode, path length and time per control iteration
+      over the pedestrian count, per map, with the original's published
+      numbers dashed (the paper's quantitative figure);
+  usage.{png,pdf}  pies of the planner-usage shares of every switching
+      planner per cell (the paper's pie chart).
 """
 import argparse
 import csv
@@ -165,10 +167,14 @@ def plot_metrics(run, root, out_dir):
     reference = read_csv(ref_path) if os.path.exists(ref_path) else []
     maps = list(dict.fromkeys(r["map"] for r in summary))
     planners = list(dict.fromkeys(r["planner"] for r in summary))
-    fig, axes = plt.subplots(2, len(maps), figsize=(6 * len(maps), 8), squeeze=False)
+    metrics = (("success_rate", "success rate"),
+               ("collisions_per_episode", "collisions / episode"),
+               ("path_length_m", "path length of successful episodes (m)"),
+               ("iteration_ms_p50", "time per control iteration, median (ms; original: per call)"))
+    fig, axes = plt.subplots(len(metrics), len(maps), figsize=(6 * len(maps), 3.6 * len(metrics)),
+                             squeeze=False)
     for j, m in enumerate(maps):
-        for i, (metric, label) in enumerate((("success_rate", "success rate"),
-                                             ("collisions_per_episode", "collisions / episode"))):
+        for i, (metric, label) in enumerate(metrics):
             ax = axes[i][j]
             for p in planners:
                 rows = sorted((r for r in summary if r["map"] == m and r["planner"] == p),
@@ -186,8 +192,15 @@ def plot_metrics(run, root, out_dir):
                     ax.errorbar(x, y, yerr=[lo, hi], capsize=2, **kw)
                 else:
                     ax.plot(x, y, **kw)
-                reference_line(ax, reference, m, p, metric, color=colour(p), ls="--",
+                ref_metric = {"path_length_m": "distance_m",
+                              "iteration_ms_p50": "local_planner_ms_per_call"}.get(metric, metric)
+                reference_line(ax, reference, m, p, ref_metric, color=colour(p), ls="--",
                                lw=0.8, alpha=0.6)
+            if metric == "iteration_ms_p50":
+                ax.set_yscale("log")
+            if metric == "path_length_m":
+                reference_line(ax, reference, m, "aio_learned", "distance_m", color="k",
+                               ls="--", lw=1.4)
             reference_line(ax, reference, m, "aio_learned", metric, color="k", ls="--",
                            lw=1.4, label="original learned switch")
             reference_line(ax, reference, m, "aio_rule", metric, color="k", ls=":",
@@ -200,34 +213,48 @@ def plot_metrics(run, root, out_dir):
     fig.legend(handles, labels, fontsize=8, loc="center left", bbox_to_anchor=(1.0, 0.5))
     fig.suptitle("ours (solid; switches thick, 95% Wilson intervals on success) and the "
                  "original's published numbers (dashed)", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.98))
     save(fig, out_dir, "metrics_over_agents")
 
 
+def usage_shares(text):
+    return dict((kv.split(":")[0], float(kv.split(":")[1]))
+                for kv in text.split(";") if ":" in kv)
+
+
 def plot_usage(run, out_dir):
+    """Pies of the planner-usage shares: a row per switching planner, a
+    column per cell (the paper's pie chart)."""
     summary = [r for r in read_csv(os.path.join(run, "summary.csv"))
                if r["planner"].startswith("aio") and r.get("planner_usage")]
     if not summary:
         return
-    order = {p: k for k, p in enumerate(dict.fromkeys(r["planner"] for r in summary))}
-    summary.sort(key=lambda r: (order[r["planner"]], r["map"], int(r["agents"])))
-    labels, shares = [], []
-    for r in summary:
-        labels.append(f"{r['planner']}\n{r['map'].replace('eval_', '')} {r['agents']}")
-        shares.append(dict((kv.split(":")[0], float(kv.split(":")[1]))
-                           for kv in r["planner_usage"].split(";") if ":" in kv))
-    names = list(dict.fromkeys(n for s in shares for n in s))
-    fig, ax = plt.subplots(figsize=(max(6, 0.5 * len(labels)), 4))
-    bottom = [0.0] * len(labels)
-    for n in names:
-        v = [s.get(n, 0.0) for s in shares]
-        ax.bar(range(len(labels)), v, bottom=bottom, color=colour(n), label=n)
-        bottom = [b + x for b, x in zip(bottom, v)]
-    ax.set_xticks(range(len(labels)))
-    ax.set_xticklabels(labels, rotation=90, fontsize=6)
-    ax.set_ylabel("share of control steps")
-    ax.legend(fontsize=7, bbox_to_anchor=(1.0, 1.0), loc="upper left")
-    ax.set_title("planner usage of the switching planners", fontsize=10)
+    planners = list(dict.fromkeys(r["planner"] for r in summary))
+    cells = sorted({(r["map"], int(r["agents"])) for r in summary})
+    fig, axes = plt.subplots(len(planners), len(cells),
+                             figsize=(1.9 * len(cells) + 1.5, 1.9 * len(planners) + 0.6),
+                             squeeze=False)
+    names = []
+    for i, p in enumerate(planners):
+        for j, (m, a) in enumerate(cells):
+            ax = axes[i][j]
+            ax.axis("off")
+            row = [r for r in summary if r["planner"] == p and r["map"] == m
+                   and int(r["agents"]) == a]
+            if not row:
+                continue
+            shares = usage_shares(row[0]["planner_usage"])
+            names += [n for n in shares if n not in names]
+            ax.pie(list(shares.values()), colors=[colour(n) for n in shares],
+                   startangle=90, counterclock=False,
+                   wedgeprops=dict(linewidth=0.5, edgecolor="white"))
+            if i == 0:
+                ax.set_title(f"{m.replace('eval_', '')} {a}", fontsize=8)
+            if j == 0:
+                ax.text(-1.6, 0, p, ha="right", va="center", fontsize=8)
+    handles = [plt.Rectangle((0, 0), 1, 1, color=colour(n)) for n in names]
+    fig.legend(handles, names, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8)
+    fig.suptitle("share of control steps each candidate drove", fontsize=10)
     save(fig, out_dir, "usage")
 
 
