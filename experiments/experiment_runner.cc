@@ -95,50 +95,44 @@ uint64_t EpisodeSeed(uint64_t spec_seed, int world_index, int episode) {
                                static_cast<uint32_t>(episode)));
 }
 
-absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
-                           const RunOptions& options) {
-  proto::ExperimentSpec spec = input_spec;
-  ResolveSpecDefaults(&spec);
-  RETURN_IF_ERROR(ValidateExperimentSpec(spec, options.spec_source));
-  if (spec.worlds_size() == 0 || spec.planners_size() == 0) {
+namespace {
+
+// Resolve: the spec with its defaults, checked, and the label of every
+// planner (each must be accepted by its factory before anything runs).
+absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
+    const RunOptions& options, proto::ExperimentSpec* spec) {
+  ResolveSpecDefaults(spec);
+  RETURN_IF_ERROR(ValidateExperimentSpec(*spec, options.spec_source));
+  if (spec->worlds_size() == 0 || spec->planners_size() == 0) {
     return absl::InvalidArgumentError(absl::StrCat(
         options.spec_source, ": needs at least one `worlds` and one `planners`"));
   }
   if (options.shard_count < 1 || options.shard_index < 0 ||
       options.shard_index >= options.shard_count) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "--shard=", options.shard_index, "/", options.shard_count,
-        ": need 0 <= I < N"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("--shard=", options.shard_index, "/", options.shard_count,
+                     ": need 0 <= I < N"));
   }
-  // Every planner config must be accepted by its factory before anything runs.
   std::vector<std::string> labels;
-  for (const auto& pc : spec.planners()) {
-    auto planner = CreateLocalPlanner(pc, RobotModelFromSpec(spec.robot()));
+  for (const auto& pc : spec->planners()) {
+    auto planner = CreateLocalPlanner(pc, RobotModelFromSpec(spec->robot()));
     if (!planner.ok()) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          options.spec_source, ": planners '", LocalPlannerLabel(pc),
-          "': ", planner.status().message()));
+      return absl::InvalidArgumentError(
+          absl::StrCat(options.spec_source, ": planners '", LocalPlannerLabel(pc),
+                       "': ", planner.status().message()));
     }
     labels.push_back(LocalPlannerLabel(pc));
   }
-  ASSIGN_OR_RETURN(std::vector<PreparedWorld> worlds, PrepareWorlds(spec));
+  return labels;
+}
 
-  RETURN_IF_ERROR(MakeDirs(options.out_dir));
-  RETURN_IF_ERROR(WriteTextSpecFileAtomic(
-      JoinPath(options.out_dir, "spec.textproto"), spec));
-  RETURN_IF_ERROR(WriteFileAtomic(JoinPath(options.out_dir, "revision.txt"),
-                                  options.revision + "\n"));
-
-  const std::string partial_path =
-      JoinPath(options.out_dir, "episodes.partial.csv");
-  std::vector<EpisodeRow> rows;
-  std::set<std::tuple<std::string, int, int>> done;
-  if (options.resume) {
-    rows = ReadPartial(partial_path);
-    for (const EpisodeRow& r : rows) done.insert({r.planner, r.world_index, r.episode});
-  }
-  // Episodes per world of each planner: --episodes, else the planner's
-  // own `episodes`, else the spec's.
+// Plan: the episodes of this shard not done yet, episode-major so that a
+// partial run covers all planners evenly. A planner runs --episodes, else
+// its own `episodes`, else the spec's.
+std::vector<Job> PlanJobs(const proto::ExperimentSpec& spec,
+                          const RunOptions& options,
+                          const std::vector<std::string>& labels,
+                          const std::set<std::tuple<std::string, int, int>>& done) {
   std::vector<int> episodes(spec.planners_size());
   for (int p = 0; p < spec.planners_size(); ++p) {
     const int own = spec.planners(p).episodes();
@@ -147,7 +141,6 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
   }
   const int most = *std::max_element(episodes.begin(), episodes.end());
   std::vector<Job> jobs;
-  // Episode-major order so that a partial run covers all planners evenly.
   for (int e = 0; e < most; ++e) {
     if (e % options.shard_count != options.shard_index) continue;
     for (int w = 0; w < spec.worlds_size(); ++w) {
@@ -158,75 +151,106 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
       }
     }
   }
+  return jobs;
+}
 
-  const std::string trajectory_dir = JoinPath(options.out_dir, "trajectories");
-  if (options.trajectories > 0) RETURN_IF_ERROR(MakeDirs(trajectory_dir));
+// One episode, with its trajectory files when it is recorded.
+EpisodeRow RunJob(const proto::ExperimentSpec& spec, const RunOptions& options,
+                  const std::vector<PreparedWorld>& worlds, const Job& job) {
+  const PreparedWorld& pw = worlds[job.world];
+  EpisodeContext ctx{&spec, &pw.map, pw.costmap.get(), job.world, pw.agents};
+  EpisodeRecording recording;
+  const bool record = job.episode < options.trajectories;
+  EpisodeRow row = RunEpisode(ctx, spec.planners(job.planner), job.episode,
+                              EpisodeSeed(spec.seed(), job.world, job.episode),
+                              record ? &recording : nullptr);
+  if (!record) return row;
+  const std::string stem = JoinPath(
+      JoinPath(options.out_dir, "trajectories"),
+      absl::StrFormat("%s_w%d_%s_%d_e%03d", row.planner, job.world, row.map,
+                      row.agents, job.episode));
+  for (const auto& [suffix, text] :
+       {std::pair<const char*, const std::string*>{".csv", &recording.trajectory_csv},
+        {"_agents.csv", &recording.agents_csv}}) {
+    if (absl::Status s = WriteFileAtomic(absl::StrCat(stem, suffix), *text); !s.ok()) {
+      row.note = std::string(s.message());
+    }
+  }
+  return row;
+}
+
+// The live progress line.
+class Progress {
+ public:
+  Progress(size_t total, bool quiet)
+      : total_(total), quiet_(quiet), start_(std::chrono::steady_clock::now()) {}
+  void Finished(const EpisodeRow& row) {
+    ++finished_;
+    if (row.outcome == "success") ++successes_;
+    if (quiet_) return;
+    const double elapsed = std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - start_).count();
+    const double rate = finished_ / std::max(elapsed, 1e-9);
+    std::fprintf(stderr,
+                 "\r[%zu/%zu] %5.1f%% | %.1f episodes/s | success %.2f | ETA %s | %s %s #%d: %s     ",
+                 finished_, total_, 100.0 * finished_ / total_, rate,
+                 double(successes_) / finished_,
+                 FormatDuration((total_ - finished_) / rate).c_str(),
+                 row.planner.c_str(), row.map.c_str(), row.episode,
+                 row.outcome.c_str());
+  }
+  void Done() const {
+    if (!quiet_ && total_ > 0) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  size_t total_, finished_ = 0, successes_ = 0;
+  bool quiet_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Run: every job on the thread pool, each row appended (and flushed) to the
+// partial log as it finishes, so that --resume loses nothing.
+absl::Status RunJobs(const proto::ExperimentSpec& spec, const RunOptions& options,
+                     const std::vector<PreparedWorld>& worlds,
+                     const std::vector<Job>& jobs, std::vector<EpisodeRow>* rows) {
+  const std::string partial_path = JoinPath(options.out_dir, "episodes.partial.csv");
   std::FILE* partial = std::fopen(partial_path.c_str(), options.resume ? "a" : "w");
   if (partial == nullptr) {
     return absl::PermissionDeniedError(absl::StrCat(partial_path, ": cannot open"));
   }
-  if (!options.resume || rows.empty()) {
-    std::fputs(EpisodesCsvHeader().c_str(), partial);
-  }
+  if (!options.resume || rows->empty()) std::fputs(EpisodesCsvHeader().c_str(), partial);
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1u, std::thread::hardware_concurrency());
   if (!options.quiet) {
     std::fprintf(stderr, "%s: %zu episodes to run (%zu already done) on %d threads -> %s\n",
-                 spec.name().c_str(), jobs.size(), rows.size(), threads,
+                 spec.name().c_str(), jobs.size(), rows->size(), threads,
                  options.out_dir.c_str());
   }
   std::mutex mu;
-  size_t finished = 0, successes = 0;
-  const auto start = std::chrono::steady_clock::now();
+  Progress progress(jobs.size(), options.quiet);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t i) {
-      const Job& job = jobs[i];
-      const PreparedWorld& pw = worlds[job.world];
-      EpisodeContext ctx{&spec, &pw.map, pw.costmap.get(), job.world, pw.agents};
-      EpisodeRecording recording;
-      const bool record = job.episode < options.trajectories;
-      EpisodeRow row = RunEpisode(ctx, spec.planners(job.planner), job.episode,
-                                  EpisodeSeed(spec.seed(), job.world, job.episode),
-                                  record ? &recording : nullptr);
-      if (record) {
-        const std::string stem = JoinPath(
-            trajectory_dir, absl::StrFormat("%s_w%d_%s_%d_e%03d", row.planner,
-                                            job.world, row.map, row.agents, job.episode));
-        for (const auto& [suffix, text] :
-             {std::pair<const char*, const std::string*>{".csv", &recording.trajectory_csv},
-              {"_agents.csv", &recording.agents_csv}}) {
-          if (absl::Status s = WriteFileAtomic(absl::StrCat(stem, suffix), *text);
-              !s.ok()) {
-            row.note = std::string(s.message());
-          }
-        }
-      }
+      EpisodeRow row = RunJob(spec, options, worlds, jobs[i]);
       std::lock_guard<std::mutex> lock(mu);
       std::fputs(EpisodeCsvLine(row).c_str(), partial);
       std::fflush(partial);
-      ++finished;
-      if (row.outcome == "success") ++successes;
-      if (!options.quiet) {
-        const double elapsed = std::chrono::duration<double>(
-                                   std::chrono::steady_clock::now() - start).count();
-        const double rate = finished / std::max(elapsed, 1e-9);
-        std::fprintf(stderr,
-                     "\r[%zu/%zu] %5.1f%% | %.1f episodes/s | success %.2f | ETA %s | %s %s #%d: %s     ",
-                     finished, jobs.size(), 100.0 * finished / jobs.size(), rate,
-                     double(successes) / finished,
-                     FormatDuration((jobs.size() - finished) / rate).c_str(),
-                     row.planner.c_str(), row.map.c_str(), row.episode,
-                     row.outcome.c_str());
-      }
-      rows.push_back(std::move(row));
+      progress.Finished(row);
+      rows->push_back(std::move(row));
     });
   });
   std::fclose(partial);
-  if (!options.quiet && !jobs.empty()) std::fprintf(stderr, "\n");
+  progress.Done();
+  return absl::OkStatus();
+}
 
+// Write: rows in spec order, episodes.csv, summary.csv, the table.
+absl::Status WriteResults(const RunOptions& options,
+                          const std::vector<std::string>& labels,
+                          std::vector<EpisodeRow> rows) {
   std::map<std::string, int> planner_order;
   for (int p = 0; p < static_cast<int>(labels.size()); ++p) planner_order[labels[p]] = p;
   std::sort(rows.begin(), rows.end(), [&](const EpisodeRow& a, const EpisodeRow& b) {
@@ -249,6 +273,33 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
   }
   std::printf("results: %s/{episodes,summary}.csv\n", options.out_dir.c_str());
   return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
+                           const RunOptions& options) {
+  proto::ExperimentSpec spec = input_spec;
+  ASSIGN_OR_RETURN(const std::vector<std::string> labels,
+                   ResolveAndCheck(options, &spec));
+  ASSIGN_OR_RETURN(const std::vector<PreparedWorld> worlds, PrepareWorlds(spec));
+  RETURN_IF_ERROR(MakeDirs(options.out_dir));
+  RETURN_IF_ERROR(WriteTextSpecFileAtomic(
+      JoinPath(options.out_dir, "spec.textproto"), spec));
+  RETURN_IF_ERROR(WriteFileAtomic(JoinPath(options.out_dir, "revision.txt"),
+                                  options.revision + "\n"));
+  if (options.trajectories > 0) {
+    RETURN_IF_ERROR(MakeDirs(JoinPath(options.out_dir, "trajectories")));
+  }
+  std::vector<EpisodeRow> rows;
+  std::set<std::tuple<std::string, int, int>> done;
+  if (options.resume) {
+    rows = ReadPartial(JoinPath(options.out_dir, "episodes.partial.csv"));
+    for (const EpisodeRow& r : rows) done.insert({r.planner, r.world_index, r.episode});
+  }
+  const std::vector<Job> jobs = PlanJobs(spec, options, labels, done);
+  RETURN_IF_ERROR(RunJobs(spec, options, worlds, jobs, &rows));
+  return WriteResults(options, labels, std::move(rows));
 }
 
 }  // namespace aio
