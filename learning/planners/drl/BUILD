@@ -35,7 +35,10 @@ cc_library(
 cc_test(
     name = "drl_planner_test",
     srcs = ["test/drl_planner_test.cc"],
-    data = ["//learning/models/cadrl:cadrl_policy"],
+    data = [
+        "//learning/models/cadrl:cadrl_policy",
+        "//learning/models/drl:drl_policy",
+    ],
     deps = [
         "//learning/planners/common:test_support",
         ":drl_planner",

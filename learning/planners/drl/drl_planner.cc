@@ -35,7 +35,7 @@ LocalPlanResult DrlPlanner::DoPlan(const LocalPlanInput& input) {
     return result;
   }
   LocalObservationInput in = ObservationInputFor(input);
-  in.last_command = last_command_;
+  in.last_command = last_command_.value_or(input.velocity);
   BuildLocalObservation(obs_spec_, model_.layout(), robot(), in,
                         observation_.data());
   float action[2];

@@ -11,6 +11,7 @@
 // (stop command), not an error.
 
 #include <memory>
+#include <optional>
 
 #include "absl/status/statusor.h"
 #include "learning/planners/drl/drl_config.pb.h"
@@ -28,7 +29,12 @@ class DrlPlanner : public LocalPlanner {
     return std::make_unique<DrlPlanner>(*this);
   }
 
-  void Reset() override { last_command_ = Twist(); }
+  // Forgets the last command: the next call (an episode's first, or the
+  // first after a switching planner hands it the robot) takes the robot's
+  // measured velocity as the last command, which is what the command the
+  // robot last executed was — whoever issued it. (A zero last command while
+  // the robot moves at full speed is a state the policy never saw.)
+  void Reset() override { last_command_.reset(); }
 
  private:
   DrlPlanner(std::string name, const RobotModel& robot,
@@ -46,7 +52,7 @@ class DrlPlanner : public LocalPlanner {
   PolicyModel model_;
   learning::ObservationSpec obs_spec_;
   std::vector<float> observation_;
-  Twist last_command_;
+  std::optional<Twist> last_command_;
 };
 
 }  // namespace aio

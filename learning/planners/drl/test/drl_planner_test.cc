@@ -126,3 +126,43 @@ TEST(DrlPlannerTest, RejectsMissingAndWrongModels) {
 
 }  // namespace
 }  // namespace aio
+
+namespace aio {
+namespace {
+
+// After Reset (an episode's start, or a switching planner handing it the
+// robot) the last command the policy sees is the robot's measured velocity:
+// taking over a robot that drives at full speed differs from starting one
+// at rest, and nothing from before the pause is left.
+TEST(DrlPlannerTest, AfterResetTheLastCommandIsTheMeasuredVelocity) {
+  // A policy whose output depends on every input, the last command too.
+  learning::ExportedPolicy policy = MakePolicy(learning::ActionSpace::GAUSSIAN);
+  std::mt19937 rng(2);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  for (auto& t : *policy.mutable_parameters()) {
+    if (t.name() != "policy_out.weight") continue;
+    for (int i = 0; i < t.values_size(); ++i) t.set_values(i, 0.1f * g(rng));
+  }
+  const std::string path = test_support::WritePolicyToTestDir(policy, "last.pb");
+  auto at_rest = CreateLocalPlanner(Config(path), RobotModel());
+  auto moving = CreateLocalPlanner(Config(path), RobotModel());
+  auto used = CreateLocalPlanner(Config(path), RobotModel());
+  ASSERT_TRUE(at_rest.ok() && moving.ok() && used.ok()) << at_rest.status();
+  test_support::LearnedPlannerInput rest_input, moving_input, turning;
+  moving_input.in.velocity = Twist{0.3, -1.5};
+  turning.in.subgoal = Pose2{0.0, 2.0, 0.0};
+  for (int n = 0; n < 5; ++n) ASSERT_TRUE((*used)->Plan(turning.in).ok());
+  (*used)->Reset();
+  auto r = (*at_rest)->Plan(rest_input.in);
+  auto m = (*moving)->Plan(moving_input.in);
+  auto u = (*used)->Plan(moving_input.in);
+  ASSERT_TRUE(r.ok() && m.ok() && u.ok());
+  // The measured velocity entered as the last command...
+  EXPECT_NE(r->command.w, m->command.w);
+  // ...and nothing from before the Reset did.
+  EXPECT_DOUBLE_EQ(m->command.v, u->command.v);
+  EXPECT_DOUBLE_EQ(m->command.w, u->command.w);
+}
+
+}  // namespace
+}  // namespace aio
