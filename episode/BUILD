@@ -10,6 +10,7 @@ cc_library(
     srcs = ["episode_loop.cc"],
     hdrs = ["episode_loop.h"],
     deps = [
+        ":episode_metrics",
         "//core:status_macros",
         "//perception:costmap",
         "//perception:static_scan_renderer",
@@ -48,6 +49,22 @@ cc_test(
         "//planning/switch",
         "//proto:spec_conversions",
         "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_library(
+    name = "episode_metrics",
+    srcs = ["episode_metrics.cc"],
+    hdrs = ["episode_metrics.h"],
+    deps = ["//core:geometry"],
+)
+
+cc_test(
+    name = "episode_metrics_test",
+    srcs = ["test/episode_metrics_test.cc"],
+    deps = [
+        ":episode_metrics",
         "//third_party:gtest_main",
     ],
 )

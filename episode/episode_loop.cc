@@ -68,6 +68,8 @@ EpisodeLoop::EpisodeLoop(const proto::ExperimentSpec& spec, const WorldMap* map,
       map_(map),
       costmap_(costmap),
       nav_(std::move(nav)),
+      metrics_(spec.robot().radius_m(), spec.episode().personal_space_m(),
+               spec.episode().standstill_speed_mps()),
       scratch_nav_(std::move(scratch_nav)) {}
 
 EpisodeLoop::~EpisodeLoop() = default;
@@ -114,6 +116,7 @@ absl::Status EpisodeLoop::Reset(const EpisodeLayout& layout, uint64_t seed,
   switches_ = 0;
   plan_ms_.clear();
   iteration_ms_.clear();
+  metrics_.Reset();
   scratch_fresh_ = false;
   return absl::OkStatus();
 }
@@ -167,6 +170,8 @@ ControlStep EpisodeLoop::Act(const Twist& command) {
   step.result.command = command;
   world_->Step(command);
   step.outcome = tracker_->Update(*world_);
+  metrics_.Add(spec_.timing().control_period_s(), world_->robot_pose(),
+               world_->robot_velocity(), world_->obstacles());
   return step;
 }
 

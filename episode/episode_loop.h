@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "episode/episode_metrics.h"
 #include "perception/costmap.h"
 #include "planning/local/local_planner.h"
 #include "planning/navigation/navigation_stack.h"
@@ -96,6 +97,8 @@ class EpisodeLoop : public WorldLookahead {
   std::string UsageString() const;
   int switches() const { return switches_; }
   const std::vector<double>& plan_ms() const { return plan_ms_; }
+  // Path-quality and social metrics of the episode so far.
+  EpisodeMetricValues metrics() const { return metrics_.Values(); }
   const std::vector<double>& iteration_ms() const { return iteration_ms_; }
 
   absl::StatusOr<RolloutOutcome> RollOut(LocalPlanner* planner,
@@ -123,6 +126,7 @@ class EpisodeLoop : public WorldLookahead {
   std::string last_driver_;
   int switches_ = 0;
   std::vector<double> plan_ms_, iteration_ms_;
+  EpisodeMetrics metrics_;
 
   // Look-ahead: the input of the planner call in progress, and the scratch
   // copies rollouts run in.

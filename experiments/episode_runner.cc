@@ -1,6 +1,7 @@
 #include "experiments/episode_runner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -146,6 +147,17 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   row.travel_time_s = tracker.time_s();
   row.planner_usage = l.UsageString();
   row.switches = l.switches();
+  const EpisodeMetricValues m = l.metrics();
+  row.curvature = m.curvature;
+  row.roughness = m.roughness;
+  row.angle_over_length_radpm = m.angle_over_length_radpm;
+  row.mean_speed_mps = m.mean_speed_mps;
+  row.jerk_mps3 = m.jerk_mps3;
+  row.standstill_time_s = m.standstill_time_s;
+  row.personal_space_time_s = m.personal_space_time_s;
+  row.min_pedestrian_distance_m = std::isinf(m.min_pedestrian_distance_m)
+                                      ? std::nan("")  // no pedestrians
+                                      : m.min_pedestrian_distance_m;
   FillTimings(l.plan_ms(), l.iteration_ms(), &row);
   return row;
 }

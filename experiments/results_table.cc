@@ -18,8 +18,10 @@
 namespace aio {
 namespace {
 
-constexpr int kEpisodeColumns = 26;
-// Logs written before the `switches` column; their rows parse with 0 switches.
+constexpr int kEpisodeColumns = 34;
+// Logs written before the metric columns (26) and before `switches` (25);
+// their rows parse with unknown metrics and 0 switches.
+constexpr int kNoMetricsColumns = 26;
 constexpr int kOldEpisodeColumns = 25;
 
 std::string Quote(const std::string& s) {
@@ -152,6 +154,25 @@ CellTally TallyCell(const std::vector<const EpisodeRow*>& group) {
   return t;
 }
 
+// Means of the metric columns over the rows that have a value (successful
+// episodes only for the path-quality metrics); NaN when none has.
+std::vector<double> MetricMeans(const std::vector<const EpisodeRow*>& group) {
+  std::vector<double> means;
+  for (const EpisodeMetricColumn& c : EpisodeMetricColumns()) {
+    double sum = 0.0;
+    int n = 0;
+    for (const EpisodeRow* r : group) {
+      const double v = r->*c.field;
+      if (std::isnan(v) || std::isinf(v)) continue;
+      if (c.successful_only && r->outcome != "success") continue;
+      sum += v;
+      ++n;
+    }
+    means.push_back(n > 0 ? sum / n : std::nan(""));
+  }
+  return means;
+}
+
 // *rate = count / n, with its 95% Wilson interval.
 void SetRate(int count, int n, double* rate, double* lo, double* hi) {
   *rate = n > 0 ? static_cast<double>(count) / n : 0.0;
@@ -183,6 +204,7 @@ SummaryRow SummarizeCell(const std::vector<const EpisodeRow*>& group) {
   s.iteration_ms_p50 = Median(t.it50);
   s.switches_per_episode = t.switches / n;
   s.planner_usage = FormatUsage(t.usage);
+  s.metrics = MetricMeans(group);
   return s;
 }
 
@@ -216,13 +238,45 @@ std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows) {
   return out;
 }
 
-std::string EpisodesCsvHeader() {
-  return "planner,map,agents,world_index,episode,seed,outcome,collisions,"
-         "path_length_m,travel_time_s,planner_calls,planner_ms_mean,"
-         "planner_ms_p50,planner_ms_p95,iteration_ms_mean,iteration_ms_p50,"
-         "planner_usage,note,success,collision_free,static_collisions,"
-         "start_x_m,start_y_m,goal_x_m,goal_y_m,switches\n";
+const std::vector<EpisodeMetricColumn>& EpisodeMetricColumns() {
+  static const std::vector<EpisodeMetricColumn> kColumns = {
+      {"curvature", &EpisodeRow::curvature, true},
+      {"roughness", &EpisodeRow::roughness, true},
+      {"angle_over_length_radpm", &EpisodeRow::angle_over_length_radpm, true},
+      {"mean_speed_mps", &EpisodeRow::mean_speed_mps, true},
+      {"jerk_mps3", &EpisodeRow::jerk_mps3, true},
+      {"standstill_time_s", &EpisodeRow::standstill_time_s, true},
+      {"min_pedestrian_distance_m", &EpisodeRow::min_pedestrian_distance_m, false},
+      {"personal_space_time_s", &EpisodeRow::personal_space_time_s, false},
+  };
+  return kColumns;
 }
+
+std::string EpisodesCsvHeader() {
+  std::string out =
+      "planner,map,agents,world_index,episode,seed,outcome,collisions,"
+      "path_length_m,travel_time_s,planner_calls,planner_ms_mean,"
+      "planner_ms_p50,planner_ms_p95,iteration_ms_mean,iteration_ms_p50,"
+      "planner_usage,note,success,collision_free,static_collisions,"
+      "start_x_m,start_y_m,goal_x_m,goal_y_m,switches";
+  for (const EpisodeMetricColumn& c : EpisodeMetricColumns()) {
+    absl::StrAppend(&out, ",", c.name);
+  }
+  return out + "\n";
+}
+
+namespace {
+
+// ",v1,v2,..." of the metric columns (empty fields for unknown values).
+std::string MetricFields(const EpisodeRow& r) {
+  std::string out;
+  for (const EpisodeMetricColumn& c : EpisodeMetricColumns()) {
+    absl::StrAppend(&out, ",", NumOrEmpty(r.*c.field));
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string EpisodeCsvLine(const EpisodeRow& r) {
   return absl::StrCat(
@@ -235,7 +289,7 @@ std::string EpisodeCsvLine(const EpisodeRow& r) {
       ",", r.outcome == "success" ? 1 : 0, ",", r.collisions == 0 ? 1 : 0, ",",
       r.static_collisions, ",", NumOrEmpty(r.start_x_m), ",",
       NumOrEmpty(r.start_y_m), ",", NumOrEmpty(r.goal_x_m), ",",
-      NumOrEmpty(r.goal_y_m), ",", r.switches, "\n");
+      NumOrEmpty(r.goal_y_m), ",", r.switches, MetricFields(r), "\n");
 }
 
 std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
@@ -252,7 +306,11 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
       "timeout_rate_lo,timeout_rate_hi,path_length_m,travel_time_s,"
       "planner_ms_p50,planner_ms_p95,iteration_ms_p50,"
       "static_collisions_per_episode,collisions_per_minute,"
-      "switches_per_episode,planner_usage\n";
+      "switches_per_episode,planner_usage";
+  for (const EpisodeMetricColumn& c : EpisodeMetricColumns()) {
+    absl::StrAppend(&out, ",", c.name);
+  }
+  out += "\n";
   for (const SummaryRow& s : rows) {
     absl::StrAppend(&out, Quote(s.planner), ",", Quote(s.map), ",", s.agents,
                     ",", s.episodes, ",", Num(s.success_rate), ",",
@@ -266,7 +324,12 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
         Num(s.planner_ms_p50), ",", Num(s.planner_ms_p95), ",",
         Num(s.iteration_ms_p50), ",", Num(s.static_collisions_per_episode), ",",
         Num(s.collisions_per_minute), ",", Num(s.switches_per_episode), ",",
-        Quote(s.planner_usage), "\n");
+        Quote(s.planner_usage));
+    for (size_t k = 0; k < EpisodeMetricColumns().size(); ++k) {
+      absl::StrAppend(&out, ",",
+                      NumOrEmpty(k < s.metrics.size() ? s.metrics[k] : std::nan("")));
+    }
+    out += "\n";
   }
   return out;
 }
@@ -319,6 +382,14 @@ absl::Status ParseEpisodeFields(const std::vector<std::string>& f,
   if (f.size() > kOldEpisodeColumns && !absl::SimpleAtoi(f[25], &r->switches)) {
     return bad("switches");
   }
+  if (f.size() > kNoMetricsColumns) {
+    const auto& columns = EpisodeMetricColumns();
+    for (size_t k = 0; k < columns.size(); ++k) {
+      if (!ParseNumOrEmpty(f[kNoMetricsColumns + k], &(r->*columns[k].field))) {
+        return bad(columns[k].name);
+      }
+    }
+  }
   return absl::OkStatus();
 }
 
@@ -327,10 +398,12 @@ absl::Status ParseEpisodeFields(const std::vector<std::string>& f,
 absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     const std::string& text, const std::string& source) {
   std::vector<EpisodeRow> rows;
-  // Old 25-column rows are accepted only in a file whose header lacks
-  // `switches` (an old partial log, perhaps resumed by this version): in a
-  // new file a 25-field row is a line torn before its last column.
-  bool old_rows_allowed = true;
+  // A row has one of the layouts this code wrote over time (25: before
+  // `switches`, 26: before the metric columns, 34: now), and at least as many
+  // columns as the file's header: an older log resumed by a newer version
+  // gets longer rows appended, while a row shorter than its header is a line
+  // torn before its end.
+  size_t header_columns = kEpisodeColumns;
   int line_no = 0;
   for (absl::string_view raw : absl::StrSplit(text, '\n')) {
     ++line_no;
@@ -338,17 +411,18 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     if (line.empty()) continue;
     const std::vector<std::string> f = SplitCsvLine(line);
     if (line_no == 1 && line.rfind("planner,", 0) == 0) {
-      old_rows_allowed = f.size() < kEpisodeColumns;
+      header_columns = f.size();
       continue;
     }
     const std::string where = absl::StrCat(source, ":", line_no);
-    if (f.size() != kEpisodeColumns &&
-        !(old_rows_allowed && f.size() == kOldEpisodeColumns)) {
+    const bool known = f.size() == kEpisodeColumns ||
+                       f.size() == kNoMetricsColumns ||
+                       f.size() == kOldEpisodeColumns;
+    if (!known || f.size() < header_columns) {
       return absl::InvalidArgumentError(absl::StrCat(
-          where, ": expected ", kEpisodeColumns,
-          old_rows_allowed ? absl::StrCat(" (or ", kOldEpisodeColumns, ")")
-                           : "",
-          " columns, got ", f.size()));
+          where, ": expected ", kEpisodeColumns, " columns (", kNoMetricsColumns,
+          " or ", kOldEpisodeColumns, " in older logs, not fewer than the header's ",
+          header_columns, "), got ", f.size()));
     }
     EpisodeRow r;
     if (absl::Status s = ParseEpisodeFields(f, where, &r); !s.ok()) return s;

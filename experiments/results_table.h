@@ -46,7 +46,29 @@ struct EpisodeRow {
   // How often the planner that produced the command changed during the
   // episode (a switching planner's choices; a fixed planner has 0).
   int switches = 0;
+  // The field's path-quality and social metrics (defined in
+  // episode/episode_metrics.h); NaN (an empty CSV field) when unknown: rows
+  // of older logs, or no pedestrians for the pedestrian distance.
+  double curvature = std::nan("");
+  double roughness = std::nan("");
+  double angle_over_length_radpm = std::nan("");
+  double mean_speed_mps = std::nan("");
+  double jerk_mps3 = std::nan("");
+  double standstill_time_s = std::nan("");
+  double min_pedestrian_distance_m = std::nan("");
+  double personal_space_time_s = std::nan("");
 };
+
+// The metric columns of episodes.csv and summary.csv, in order. A summary
+// averages the path-quality ones (curvature ... standstill_time_s) over the
+// cell's successful episodes and the pedestrian ones over all its episodes,
+// skipping unknown values.
+struct EpisodeMetricColumn {
+  const char* name;
+  double EpisodeRow::*field;
+  bool successful_only;
+};
+const std::vector<EpisodeMetricColumn>& EpisodeMetricColumns();
 
 struct SummaryRow {
   std::string planner;
@@ -83,6 +105,9 @@ struct SummaryRow {
   // share that is not a non-negative number) are skipped; "" when nothing
   // valid with calls remains.
   std::string planner_usage;
+  // Means of EpisodeMetricColumns(), in that order (NaN when no episode
+  // has a value).
+  std::vector<double> metrics;
 };
 
 // Percentile (0..100) by linear interpolation; 0 for an empty input.

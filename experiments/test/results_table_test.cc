@@ -1,5 +1,7 @@
 #include "experiments/results_table.h"
 
+#include <cmath>
+
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -48,12 +50,25 @@ std::map<std::string, std::string> CsvRow(const std::string& csv, int row) {
 
 // Drops the last field of every line: episodes.csv as written before the
 // `switches` column.
-std::string WithoutLastColumn(const std::string& csv) {
+// Drops the last `n` columns of every line (a log of an older version).
+std::string WithoutLastColumns(const std::string& csv, int n) {
   std::string out;
   for (absl::string_view line : absl::StrSplit(csv, '\n', absl::SkipEmpty())) {
-    absl::StrAppend(&out, line.substr(0, line.rfind(',')), "\n");
+    for (int k = 0; k < n; ++k) line = line.substr(0, line.rfind(','));
+    absl::StrAppend(&out, line, "\n");
   }
   return out;
+}
+
+constexpr int kMetricColumns = 8;
+
+// An episodes.csv of the version before the metric columns (26 columns).
+std::string WithoutMetrics(const std::string& csv) {
+  return WithoutLastColumns(csv, kMetricColumns);
+}
+// ... and of the version before `switches` too (25 columns).
+std::string WithoutLastColumn(const std::string& csv) {
+  return WithoutLastColumns(csv, kMetricColumns + 1);
 }
 
 TEST(PercentileTest, InterpolatesLinearly) {
@@ -120,11 +135,54 @@ TEST(EpisodesCsvTest, BadCellNamesLineAndColumn) {
   EXPECT_THAT(std::string(back.status().message()), ::testing::HasSubstr("agents"));
 }
 
-TEST(EpisodesCsvTest, SwitchesIsTheLastColumn) {
+TEST(EpisodesCsvTest, SwitchesThenTheMetricColumns) {
   EpisodeRow r = Row("aio_rule", "success", 0, 1, 0.1);
   r.switches = 12;
-  EXPECT_THAT(EpisodesCsvHeader(), ::testing::EndsWith(",goal_y_m,switches\n"));
-  EXPECT_THAT(EpisodeCsvLine(r), ::testing::EndsWith(",12\n"));
+  EXPECT_THAT(EpisodesCsvHeader(),
+              ::testing::HasSubstr(",goal_y_m,switches,curvature,roughness,"));
+  EXPECT_THAT(EpisodesCsvHeader(), ::testing::EndsWith(",personal_space_time_s\n"));
+  EXPECT_THAT(EpisodeCsvLine(r), ::testing::EndsWith(",12,,,,,,,,\n"));  // unknown
+}
+
+TEST(EpisodesCsvTest, MetricsRoundTripAndOldLogsHaveNone) {
+  EpisodeRow r = Row("teb", "success", 0, 1, 0.1);
+  r.curvature = 0.25;
+  r.jerk_mps3 = 3.5;
+  r.personal_space_time_s = 1.5;
+  auto back = ParseEpisodesCsv(EpisodesToCsv({r}), "m.csv");
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_DOUBLE_EQ((*back)[0].curvature, 0.25);
+  EXPECT_DOUBLE_EQ((*back)[0].jerk_mps3, 3.5);
+  EXPECT_DOUBLE_EQ((*back)[0].personal_space_time_s, 1.5);
+  EXPECT_TRUE(std::isnan((*back)[0].roughness));
+  // A 26-column log (before the metrics), resumed by this version.
+  const std::string old_csv = WithoutMetrics(EpisodesToCsv({r}));
+  auto mixed = ParseEpisodesCsv(old_csv + EpisodeCsvLine(r), "partial.csv");
+  ASSERT_TRUE(mixed.ok()) << mixed.status();
+  ASSERT_EQ(mixed->size(), 2u);
+  EXPECT_TRUE(std::isnan((*mixed)[0].curvature));
+  EXPECT_DOUBLE_EQ((*mixed)[1].curvature, 0.25);
+}
+
+TEST(SummaryTest, MetricMeansSkipUnknownAndFailedWherePathQuality) {
+  EpisodeRow a = Row("teb", "success", 0, 10, 0.1);
+  EpisodeRow b = a, failed = a;
+  a.curvature = 0.1;
+  a.personal_space_time_s = 2.0;
+  b.curvature = 0.3;  // b has no personal-space time (unknown)
+  failed.outcome = "collision";
+  failed.curvature = 9.0;             // path quality: successful only
+  failed.personal_space_time_s = 4.0;  // pedestrians: every episode
+  const auto s = SummarizeEpisodes({a, b, failed});
+  ASSERT_EQ(s.size(), 1u);
+  const auto& names = EpisodeMetricColumns();
+  for (size_t k = 0; k < names.size(); ++k) {
+    const std::string name = names[k].name;
+    if (name == "curvature") EXPECT_DOUBLE_EQ(s[0].metrics[k], 0.2);
+    if (name == "personal_space_time_s") EXPECT_DOUBLE_EQ(s[0].metrics[k], 3.0);
+    if (name == "roughness") EXPECT_TRUE(std::isnan(s[0].metrics[k]));
+  }
+  EXPECT_THAT(SummaryToCsv(s), ::testing::HasSubstr(",curvature,roughness,"));
 }
 
 TEST(EpisodesCsvTest, OldRowsWithoutSwitchesParse) {
@@ -156,12 +214,13 @@ TEST(EpisodesCsvTest, ShortRowUnderNewHeaderIsAnError) {
   auto back = ParseEpisodesCsv(csv, "new.csv");
   ASSERT_FALSE(back.ok());
   EXPECT_THAT(std::string(back.status().message()),
-              ::testing::HasSubstr("new.csv:3: expected 26 columns, got 25"));
+              ::testing::HasSubstr("new.csv:3: expected 34 columns"));
+  EXPECT_THAT(std::string(back.status().message()), ::testing::HasSubstr("got 25"));
 }
 
 TEST(EpisodesCsvTest, BadSwitchesNamesLineAndColumn) {
   std::string csv = EpisodesToCsv({Row("dwa", "success", 0, 1, 0.1)});
-  csv.replace(csv.rfind(",0\n"), 3, ",x\n");
+  csv.replace(csv.rfind(",0,,,,,,,,\n"), 3, ",x,");
   auto back = ParseEpisodesCsv(csv, "e.csv");
   ASSERT_FALSE(back.ok());
   EXPECT_THAT(std::string(back.status().message()),
@@ -205,7 +264,7 @@ TEST(SummaryTest, SwitchesPerEpisodeIsTheMean) {
   const auto s = SummarizeEpisodes({a, b, b});
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].switches_per_episode, 1.0);
-  EXPECT_THAT(SummaryToCsv(s), ::testing::HasSubstr(",1.0000,dwa:1.00\n"));
+  EXPECT_THAT(SummaryToCsv(s), ::testing::HasSubstr(",1.0000,dwa:1.00,"));
 }
 
 TEST(SummaryTest, PlannerUsageIsWeightedByCalls) {
