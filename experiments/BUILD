@@ -8,6 +8,7 @@ cc_library(
     hdrs = ["results_table.h"],
     deps = [
         ":statistics",
+        "//core:file_io",
         "//third_party:absl",
     ],
 )

@@ -45,15 +45,11 @@ int main(int argc, char** argv) {
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string dir = aio::ResolveInputPath(args[i]);
     std::string path = aio::JoinPath(dir, "episodes.csv");
-    auto text = aio::ReadFileToString(path);
-    if (!text.ok()) {
+    auto parsed = aio::ReadEpisodesFile(path);
+    if (absl::IsNotFound(parsed.status())) {
       path = aio::JoinPath(dir, "episodes.partial.csv");
-      text = aio::ReadFileToString(path);
+      parsed = aio::ReadEpisodesFile(path);
     }
-    if (!text.ok()) return Fail(absl::StrCat(dir, ": no episodes.csv or episodes.partial.csv"));
-    std::string body = *text;
-    if (!body.empty() && body.back() != '\n') body.resize(body.find_last_of('\n') + 1);
-    auto parsed = aio::ParseEpisodesCsv(body, path);
     if (!parsed.ok()) return Fail(std::string(parsed.status().message()));
     for (aio::EpisodeRow& r : *parsed) {
       if (args.size() > 2) r.planner = absl::StrCat(r.planner, "@", Basename(args[i]));

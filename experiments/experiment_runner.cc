@@ -73,18 +73,11 @@ absl::StatusOr<std::vector<PreparedWorld>> PrepareWorlds(
   return worlds;
 }
 
-// Reads the partial log of an interrupted run; missing file = nothing done.
+// Reads the partial log of an interrupted run (a torn last line dropped);
+// a missing or unreadable file means nothing was done.
 std::vector<EpisodeRow> ReadPartial(const std::string& path) {
-  auto text = ReadFileToString(path);
-  if (!text.ok()) return {};
-  auto rows = ParseEpisodesCsv(*text, path);
-  if (rows.ok()) return *rows;
-  // A run killed mid-line leaves a torn last line: keep the complete ones.
-  std::string trimmed = *text;
-  const size_t last = trimmed.find_last_of('\n', trimmed.size() - 2);
-  if (last != std::string::npos) trimmed.resize(last + 1);
-  rows = ParseEpisodesCsv(trimmed, path);
-  return rows.ok() ? *rows : std::vector<EpisodeRow>{};
+  absl::StatusOr<std::vector<EpisodeRow>> rows = ReadEpisodesFile(path);
+  return rows.ok() ? *std::move(rows) : std::vector<EpisodeRow>{};
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "core/file_io.h"
 #include "absl/strings/strip.h"
 #include "experiments/statistics.h"
 
@@ -429,6 +430,16 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     rows.push_back(std::move(r));
   }
   return rows;
+}
+
+absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodesFile(const std::string& path) {
+  absl::StatusOr<std::string> text = ReadFileToString(path);
+  if (!text.ok()) return text.status();
+  if (!text->empty() && text->back() != '\n') {
+    const size_t last = text->find_last_of('\n');
+    text->resize(last == std::string::npos ? 0 : last + 1);
+  }
+  return ParseEpisodesCsv(*text, path);
 }
 
 namespace {

@@ -128,6 +128,12 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows);
 absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     const std::string& text, const std::string& source);
 
+// The rows of an episodes CSV file (episodes.csv, a shard's, or the
+// episodes.partial.csv of a run still going). A torn last line — a run
+// killed while writing it — is dropped. The file's errors (NotFound) or
+// ParseEpisodesCsv's.
+absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodesFile(const std::string& path);
+
 // A fixed-width table for the terminal. When `reference_csv` text is given
 // (data/arena_eval/reference_results.csv), each row is followed by the
 // original system's numbers for the same (map, agents, planner), if any; a

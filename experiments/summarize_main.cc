@@ -20,14 +20,7 @@ int main(int argc, char** argv) {
   std::vector<aio::EpisodeRow> rows;
   for (size_t i = 1; i < files.size(); ++i) {
     const std::string path = aio::ResolveInputPath(files[i]);
-    auto text = aio::ReadFileToString(path);
-    if (!text.ok()) {
-      std::fprintf(stderr, "error: %s\n", std::string(text.status().message()).c_str());
-      return 1;
-    }
-    std::string body = *text;
-    if (!body.empty() && body.back() != '\n') body.resize(body.find_last_of('\n') + 1);
-    auto parsed = aio::ParseEpisodesCsv(body, path);
+    auto parsed = aio::ReadEpisodesFile(path);
     if (!parsed.ok()) {
       std::fprintf(stderr, "error: %s\n", std::string(parsed.status().message()).c_str());
       return 1;
