@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <chrono>
 #include <map>
 #include <memory>
 #include <regex>
@@ -18,12 +17,6 @@
 
 namespace aio {
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now() - t)
-      .count();
-}
 
 EpisodeRow ErrorRow(EpisodeRow row, const absl::Status& status) {
   row.outcome = "error";
