@@ -79,17 +79,7 @@ cc_library(
 )
 
 # Every local planner that experiments can name in a spec.
-PLANNERS = [
-    "//planning/local/straight_line:straight_line_planner",
-    "//planning/local/dwa:dwa_planner",
-    "//planning/local/teb:teb_planner",
-    "//planning/local/mpc:mpc_planner",
-    "//learning/planners/drl:drl_planner",
-    "//learning/planners/rlca:rlca_planner",
-    "//learning/planners/cadrl:cadrl_planner",
-    "//planning/switch",
-    "//episode:oracle_switch",
-]
+PLANNERS = ["//learning:planners"]
 
 # The shipped specs, for tests that check they load.
 filegroup(

@@ -17,6 +17,24 @@ cc_proto_library(
     deps = [":train_spec_proto"],
 )
 
+# Every local planner and planner switch a spec can name (each registers
+# itself): what the runner, the trainer and the evaluator link.
+cc_library(
+    name = "planners",
+    deps = [
+        "//episode:oracle_switch",
+        "//learning/planners/cadrl:cadrl_planner",
+        "//learning/planners/drl:drl_planner",
+        "//learning/planners/rlca:rlca_planner",
+        "//learning/switch:learned_switch",
+        "//planning/local/dwa:dwa_planner",
+        "//planning/local/mpc:mpc_planner",
+        "//planning/local/straight_line:straight_line_planner",
+        "//planning/local/teb:teb_planner",
+        "//planning/switch",
+    ],
+)
+
 cc_library(
     name = "trainer",
     srcs = ["trainer.cc"],
@@ -46,8 +64,8 @@ cc_binary(
         "//core:process_setup",
         "//proto:text_spec",
         "//third_party:absl_flags",
-        # Planners a DISCRETE_PLANNER (switch) spec may select.
-        "//planning/local/straight_line:straight_line_planner",
+        # Candidates a DISCRETE_PLANNER (switch) spec may select.
+        ":planners",
     ],
 )
 

@@ -273,6 +273,7 @@ absl::StatusOr<EvalResult> TrainRun::Evaluate() {
 std::string TrainRun::ExportedPolicyBytes() const {
   learning::ExportedPolicy p = agent_->ExportPolicy();
   *p.mutable_observation_spec() = spec_.observation();
+  for (const std::string& c : vec_->candidate_names()) p.add_candidates(c);
   p.set_trained_by(
       absl::StrFormat("%s: %d env steps, %d updates, stage %d, %.0f s",
                       spec_.name(), state_.env_steps(), state_.updates(),

@@ -9,6 +9,8 @@
 #include "learning/env/curriculum.h"
 #include "learning/planners/rlca/safety_policy.h"
 #include "planning/local/local_planner_registry.h"
+#include "planning/switch/commanded_switch.h"
+#include "planning/switch/switching_planner.h"
 #include "proto/spec_conversions.h"
 #include "sim/episode_layout.h"
 
@@ -39,6 +41,20 @@ uint64_t EnvSeed(uint64_t seed, int env_index, uint64_t salt) {
 
 }  // namespace
 
+proto::LocalPlannerConfig SwitchingConfigFor(const learning::TrainSpec& spec) {
+  const proto::ExperimentSpec& w = spec.world();
+  if (w.planners_size() == 1 && w.planners(0).has_aio() &&
+      w.planners(0).aio().switch_().has_learned()) {
+    return w.planners(0);
+  }
+  proto::LocalPlannerConfig aio;
+  aio.set_name("switch");
+  for (const auto& p : w.planners()) *aio.mutable_aio()->add_candidates() = p;
+  aio.mutable_aio()->set_decision_period_s(
+      spec.action().control_steps_per_decision() * w.timing().control_period_s());
+  return aio;
+}
+
 RobotModel RobotFromSpec(const proto::ExperimentSpec& spec) {
   return RobotModelFromSpec(spec.robot());
 }
@@ -53,10 +69,21 @@ absl::Status ValidateEnvSpec(const learning::TrainSpec& spec) {
         "action.control_steps_per_decision = ",
         spec.action().control_steps_per_decision(), ": must be >= 1"));
   }
-  if (spec.action().kind() == learning::ActionSpec::DISCRETE_PLANNER &&
-      spec.world().planners_size() < 1) {
-    return absl::InvalidArgumentError(
-        "action.kind DISCRETE_PLANNER: world.planners needs a planner");
+  if (spec.action().kind() == learning::ActionSpec::DISCRETE_PLANNER) {
+    if (spec.world().planners_size() < 1) {
+      return absl::InvalidArgumentError(
+          "action.kind DISCRETE_PLANNER: world.planners needs a planner");
+    }
+    const proto::LocalPlannerConfig aio = SwitchingConfigFor(spec);
+    const double decision_s = spec.action().control_steps_per_decision() *
+                              spec.world().timing().control_period_s();
+    if (std::abs(aio.aio().decision_period_s() - decision_s) > 1e-6) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "action.control_steps_per_decision = ",
+          spec.action().control_steps_per_decision(), " (", decision_s,
+          " s) but world.planners[0].aio.decision_period_s = ",
+          aio.aio().decision_period_s(), ": they must match"));
+    }
   }
   if (spec.action().kind() == learning::ActionSpec::KIND_UNSPECIFIED) {
     return absl::InvalidArgumentError("action.kind must be set");
@@ -101,7 +128,6 @@ absl::Status NavEnv::Init() {
     action_.set_size(2);
   } else {
     action_.set_kind(learning::ActionSpace::CATEGORICAL);
-    action_.set_size(w.planners_size());
   }
   robot_ = RobotFromSpec(w);
   const int stages = std::max(1, spec_.curriculum().stages_size());
@@ -112,11 +138,16 @@ absl::Status NavEnv::Init() {
                    GlobalPlanScheduler::Create(w.global_planner()));
   scheduler_.emplace(std::move(sched));
   if (spec_.action().kind() == learning::ActionSpec::DISCRETE_PLANNER) {
-    for (const auto& pc : w.planners()) {
-      ASSIGN_OR_RETURN(std::unique_ptr<LocalPlanner> p,
-                       CreateLocalPlanner(pc, robot_));
-      planners_.push_back(std::move(p));
+    const proto::LocalPlannerConfig aio = SwitchingConfigFor(spec_);
+    std::vector<std::string> names;
+    for (const auto& c : aio.aio().candidates()) {
+      names.push_back(LocalPlannerLabel(c));
     }
+    auto commanded = std::make_unique<CommandedSwitch>(names);
+    commanded_ = commanded.get();
+    ASSIGN_OR_RETURN(switching_, SwitchingPlanner::CreateWithSwitch(
+                                     aio, robot_, std::move(commanded)));
+    action_.set_size(static_cast<int>(names.size()));
   }
   return absl::OkStatus();
 }
@@ -151,7 +182,7 @@ absl::Status NavEnv::PlaceEpisode(uint64_t seed) {
     scheduler_->Update(0.0, *costmap_, layout->robot_start, goal);
     if (!scheduler_->has_path()) continue;
     std::vector<LocalPlanner*> planners;
-    for (auto& p : planners_) planners.push_back(p.get());
+    if (switching_) planners.push_back(switching_.get());
     RETURN_IF_ERROR(loop_->Reset(*layout, s, planners));
     episode_seed_ = s;
     return absl::OkStatus();
@@ -209,10 +240,11 @@ void NavEnv::Observe(float* out) const {
   BuildSwitchObservation(spec_.observation(), layout_, robot_, in, out);
 }
 
-// One control step: the selected planner drives (DISCRETE_PLANNER), or the
-// action is the command (CONTINUOUS_TWIST, then the RLCA safety policy).
+// One control step: the switching planner drives with the selected
+// candidate (DISCRETE_PLANNER), or the action is the command
+// (CONTINUOUS_TWIST, then the RLCA safety policy).
 ControlStep NavEnv::ControlOnce(const float* action) {
-  if (planners_.empty()) {
+  if (!switching_) {
     const NavigationFrame& frame = loop_->Perceive();
     Twist t = ActionToTwist(action, robot_);
     if (spec_.action().has_safety()) {
@@ -221,9 +253,9 @@ ControlStep NavEnv::ControlOnce(const float* action) {
     }
     return loop_->Act(t);
   }
-  const int k = std::clamp(static_cast<int>(action[0]), 0,
-                           static_cast<int>(planners_.size()) - 1);
-  absl::StatusOr<ControlStep> step = loop_->Step(*planners_[k]);
+  commanded_->set_choice(std::clamp(static_cast<int>(action[0]), 0,
+                                     commanded_->num_candidates() - 1));
+  absl::StatusOr<ControlStep> step = loop_->Step(*switching_);
   if (!step.ok()) return loop_->Act(Twist());  // invalid input: stand still
   planner_ms_ += step->result.solve_ms;
   ++planner_calls_;
@@ -282,7 +314,9 @@ float NavEnv::ControlStepReward(const Twist& cmd, const Vec2& prev_position,
                        (now - subgoal).norm();
   reward += delta > 0 ? r.approach_reward_factor() * delta
                       : -r.approach_penalty_factor() * std::abs(delta);
-  const auto& ranges = world.scan().ranges;
+  const auto& ranges = r.safe_distance_dynamic_only()
+                           ? loop_->Perceive().dynamic_scan.ranges
+                           : world.scan().ranges;
   const double min_beam =
       ranges.empty() ? 1e9 : *std::min_element(ranges.begin(), ranges.end());
   const bool unsafe = min_beam - robot_.radius_m < r.safe_clearance_m();

@@ -19,8 +19,10 @@
 //  - Step(action) runs action.control_steps_per_decision control steps
 //    (World::Step, 0.1 s each): CONTINUOUS_TWIST maps the action through
 //    ActionToTwist (then the RLCA safety policy when action.safety is set
-//    and enabled); DISCRETE_PLANNER runs the selected planner of
-//    world.planners each control step. Returns the summed reward and, when
+//    and enabled); DISCRETE_PLANNER drives the switching planner of
+//    SwitchingConfigFor (the one the runner evaluates) with the agent's
+//    choice as its switch: it decides at the decision's first control
+//    step and calls only the chosen candidate. Returns the summed reward and, when
 //    the episode ended, its outcome. After done the caller must Reset.
 //  - Stacked-scan observations (observation.scan_history_frames > 1): the
 //    env pushes every control step's scan into its ScanHistory; agent
@@ -41,6 +43,8 @@
 #include "perception/costmap.h"
 #include "planning/global/global_plan_scheduler.h"
 #include "planning/local/local_planner.h"
+#include "planning/switch/commanded_switch.h"
+#include "planning/switch/switching_planner.h"
 #include "sim/episode.h"
 #include "sim/world.h"
 #include "sim/world_map.h"
@@ -68,6 +72,14 @@ absl::Status ValidateEnvSpec(const learning::TrainSpec& spec);
 // The robot model of an experiment spec.
 RobotModel RobotFromSpec(const proto::ExperimentSpec& spec);
 
+// DISCRETE_PLANNER: the switching planner the agent's choice drives —
+// world.planners[0] when it is the only planner and an `aio` with a
+// `learned` switch (its candidates, decision period, reset_on_switch; the
+// agent is its switch), else an `aio` named "switch" over world.planners
+// (any planner, a rule-switched `aio` too) with the decision period
+// control_steps_per_decision * control_period_s.
+proto::LocalPlannerConfig SwitchingConfigFor(const learning::TrainSpec& spec);
+
 class NavEnv {
  public:
   static absl::StatusOr<std::unique_ptr<NavEnv>> Create(
@@ -84,10 +96,20 @@ class NavEnv {
 
   const World& world() const { return loop_->world(); }
   const EpisodeLoop& loop() const { return *loop_; }
+  // The navigation frame the next decision sees (what Observe encodes).
+  const NavigationFrame& frame() const { return loop_->Perceive(); }
   // The seed of the current episode's layout and world (see Reset).
   uint64_t episode_seed() const { return episode_seed_; }
   // The map of the current episode.
   const WorldMap& map() const { return *map_; }
+  // DISCRETE_PLANNER: the candidates' labels (action index order); empty
+  // otherwise.
+  std::vector<std::string> candidate_names() const {
+    return commanded_ != nullptr ? commanded_->candidates()
+                                 : std::vector<std::string>();
+  }
+  // DISCRETE_PLANNER: the switching planner (usage, switches); else null.
+  const SwitchingPlanner* switching_planner() const { return switching_.get(); }
 
  private:
   NavEnv(const learning::TrainSpec& spec, int env_index, uint64_t salt);
@@ -117,7 +139,10 @@ class NavEnv {
 
   // Per env.
   std::optional<GlobalPlanScheduler> scheduler_;  // layouts' path check
-  std::vector<std::unique_ptr<LocalPlanner>> planners_;
+  // DISCRETE_PLANNER: the switching planner the agent drives through, and
+  // its switch (owned by it), whose choice is the agent's action.
+  std::unique_ptr<SwitchingPlanner> switching_;
+  CommandedSwitch* commanded_ = nullptr;
 
   // Per episode.
   uint64_t episode_seed_ = 0;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -37,6 +38,10 @@ class VecEnv {
   }
   // Floats per action.
   int action_dim() const;
+  // DISCRETE_PLANNER: the candidates' labels (action index order).
+  std::vector<std::string> candidate_names() const {
+    return envs_[0]->candidate_names();
+  }
 
   // Resets every env to its current episode counter (all 0 at first).
   absl::Status ResetAll(int stage);

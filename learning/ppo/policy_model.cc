@@ -116,6 +116,15 @@ absl::StatusOr<PolicyModel> PolicyModel::FromProto(
   m.action_ = p.action();
   m.obs_spec_ = p.observation_spec();
   m.trained_by_ = p.trained_by();
+  m.candidates_.assign(p.candidates().begin(), p.candidates().end());
+  if (!m.candidates_.empty() &&
+      (m.action_.kind() != learning::ActionSpace::CATEGORICAL ||
+       m.action_.size() != static_cast<int>(m.candidates_.size()))) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "candidates: ", m.candidates_.size(),
+        " names for an action space of kind ", m.action_.kind(), " and size ",
+        m.action_.size(), " (need a categorical action, one per candidate)"));
+  }
   m.obs_size_ = m.layout_.feature_size();
   for (int s : m.layout_.scan_sizes()) m.obs_size_ += s;
   ASSIGN_OR_RETURN(m.normalizer_,

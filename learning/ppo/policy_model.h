@@ -38,6 +38,8 @@ class PolicyModel {
     return obs_spec_;
   }
   const std::string& trained_by() const { return trained_by_; }
+  // A switch policy's candidate labels (action index order); else empty.
+  const std::vector<std::string>& candidates() const { return candidates_; }
 
   // raw: observation_size() floats. Returns the head: the Gaussian mean
   // (action size floats) or the logits (one per choice).
@@ -69,6 +71,7 @@ class PolicyModel {
   learning::ActionSpace action_;
   learning::ObservationSpec obs_spec_;
   std::string trained_by_;
+  std::vector<std::string> candidates_;
   int obs_size_ = 0;
   RunningNormalizer normalizer_;
   std::vector<Branch> branches_;

@@ -7,6 +7,7 @@ package(default_visibility = ["//visibility:public"])
 proto_library(
     name = "planner_switch_config_proto",
     srcs = ["planner_switch_config.proto"],
+    deps = ["//learning/switch:learned_switch_config_proto"],
 )
 
 cc_proto_library(
@@ -45,6 +46,13 @@ cc_library(
         "//planning/local:local_planner",
         "//third_party:absl",
     ],
+)
+
+# The training environment's switch (its choice is set from outside).
+cc_library(
+    name = "commanded_switch",
+    hdrs = ["commanded_switch.h"],
+    deps = [":planner_switch"],
 )
 
 cc_library(

@@ -40,6 +40,8 @@ struct SwitchContext {
   // Whether a candidate that takes over is Reset first (the switching
   // planner's reset_on_switch), so that rollouts start it the same way.
   bool reset_on_switch = true;
+  // The robot the candidates drive (limits, for normalizing the velocity).
+  const RobotModel* robot = nullptr;
 };
 
 class PlannerSwitch {

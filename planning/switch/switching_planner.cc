@@ -3,6 +3,7 @@
 #include <set>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "core/status_macros.h"
 #include "perception/perception_config.pb.h"
 #include "planning/local/local_planner_registry.h"
@@ -18,8 +19,31 @@ constexpr double kTimeSlackS = 1e-6;
 
 absl::StatusOr<std::unique_ptr<LocalPlanner>> SwitchingPlanner::Create(
     const proto::LocalPlannerConfig& config, const RobotModel& robot) {
+  return Build(config, robot, nullptr);
+}
+
+absl::StatusOr<std::unique_ptr<SwitchingPlanner>>
+SwitchingPlanner::CreateWithSwitch(const proto::LocalPlannerConfig& config,
+                                   const RobotModel& robot,
+                                   std::unique_ptr<PlannerSwitch> planner_switch) {
+  if (planner_switch == nullptr) {
+    return absl::InvalidArgumentError("SwitchingPlanner: null switch");
+  }
+  ASSIGN_OR_RETURN(std::unique_ptr<LocalPlanner> planner,
+                   Build(config, robot, std::move(planner_switch)));
+  return std::unique_ptr<SwitchingPlanner>(
+      static_cast<SwitchingPlanner*>(planner.release()));
+}
+
+absl::StatusOr<std::unique_ptr<LocalPlanner>> SwitchingPlanner::Build(
+    const proto::LocalPlannerConfig& config, const RobotModel& robot,
+    std::unique_ptr<PlannerSwitch> given_switch) {
   const proto::SwitchingPlannerConfig& c = config.aio();
   const std::string name = LocalPlannerLabel(config);
+  if (config.kind_case() != proto::LocalPlannerConfig::kAio) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(name, ": not an aio (switching) planner config"));
+  }
   if (c.candidates().empty()) {
     return absl::InvalidArgumentError(
         absl::StrCat(name, ": aio.candidates: at least one planner needed"));
@@ -48,14 +72,25 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> SwitchingPlanner::Create(
     candidates.push_back(std::move(*planner));
     names.push_back(label);
   }
-  auto planner_switch = CreatePlannerSwitch(c.switch_(), names);
-  if (!planner_switch.ok()) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        name, ": aio.switch: ", planner_switch.status().message()));
+  std::unique_ptr<PlannerSwitch> planner_switch = std::move(given_switch);
+  if (planner_switch != nullptr) {
+    if (planner_switch->candidates() != names) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          name, ": the ", planner_switch->kind(), " switch's candidates (",
+          absl::StrJoin(planner_switch->candidates(), ", "),
+          ") are not aio.candidates (", absl::StrJoin(names, ", "), ")"));
+    }
+  } else {
+    auto created = CreatePlannerSwitch(c.switch_(), names);
+    if (!created.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          name, ": aio.switch: ", created.status().message()));
+    }
+    planner_switch = std::move(*created);
   }
   return std::unique_ptr<LocalPlanner>(
       new SwitchingPlanner(name, robot, c, std::move(candidates),
-                           std::move(*planner_switch)));
+                           std::move(planner_switch)));
 }
 
 SwitchingPlanner::SwitchingPlanner(
@@ -141,6 +176,7 @@ void SwitchingPlanner::Decide(const LocalPlanInput& input) {
   context.active = active_;
   context.candidates = &candidates_;
   context.reset_on_switch = config_.reset_on_switch();
+  context.robot = &robot();
   absl::StatusOr<int> k = switch_->Choose(context);
   ++decisions_;
   const int chosen = k.ok() ? *k : (active_ >= 0 ? active_ : 0);

@@ -38,6 +38,12 @@ class SwitchingPlanner : public LocalPlanner {
  public:
   static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
       const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  // As Create, but with `planner_switch` deciding instead of the config's
+  // `switch` (which is then ignored): the training environment's
+  // CommandedSwitch. Its candidates must be the config's, in order.
+  static absl::StatusOr<std::unique_ptr<SwitchingPlanner>> CreateWithSwitch(
+      const proto::LocalPlannerConfig& config, const RobotModel& robot,
+      std::unique_ptr<PlannerSwitch> planner_switch);
   SwitchingPlanner(const SwitchingPlanner& other);
   std::unique_ptr<LocalPlanner> Clone() const override {
     return std::make_unique<SwitchingPlanner>(*this);
@@ -50,11 +56,18 @@ class SwitchingPlanner : public LocalPlanner {
   int decisions() const { return decisions_; }
   int switches() const { return switches_; }
   const PlannerSwitch& planner_switch() const { return *switch_; }
+  PlannerSwitch* mutable_planner_switch() { return switch_.get(); }
+  const proto::SwitchingPlannerConfig& config() const { return config_; }
   const std::vector<std::unique_ptr<LocalPlanner>>& candidates() const {
     return candidates_;
   }
 
  private:
+  // Create / CreateWithSwitch: the config's switch when `given_switch` is
+  // null.
+  static absl::StatusOr<std::unique_ptr<LocalPlanner>> Build(
+      const proto::LocalPlannerConfig& config, const RobotModel& robot,
+      std::unique_ptr<PlannerSwitch> given_switch);
   SwitchingPlanner(std::string name, const RobotModel& robot,
                    const proto::SwitchingPlannerConfig& config,
                    std::vector<std::unique_ptr<LocalPlanner>> candidates,

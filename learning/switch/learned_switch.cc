@@ -1,0 +1,75 @@
+#include "learning/switch/learned_switch.h"
+
+#include <algorithm>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "core/file_io.h"
+#include "core/status_macros.h"
+#include "learning/env/agent_io.h"
+
+namespace aio {
+
+absl::StatusOr<std::unique_ptr<PlannerSwitch>> LearnedSwitch::Create(
+    const planning::PlannerSwitchConfig& config,
+    const std::vector<std::string>& candidates) {
+  const std::string path = ResolveInputPath(config.learned().model_path());
+  const std::string field = absl::StrCat("learned.model_path: ", path, ": ");
+  absl::StatusOr<PolicyModel> model = PolicyModel::Load(path);
+  if (!model.ok()) {
+    return absl::Status(model.status().code(),
+                        absl::StrCat("learned.model_path: ",
+                                     model.status().message()));
+  }
+  const learning::ObservationSpec& spec = model->observation_spec();
+  if (model->action_space().kind() != learning::ActionSpace::CATEGORICAL ||
+      spec.kind() != learning::ObservationSpec::SWITCH) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        field,
+        "not a switch policy (need a categorical action and observation "
+        "kind SWITCH; a local planner's model goes into drl/rlca/cadrl)"));
+  }
+  if (absl::Status s = CheckModelLayout(spec, model->layout()); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(field, s.message()));
+  }
+  if (model->candidates() != candidates ||
+      model->action_space().size() != static_cast<int>(candidates.size())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        field, "trained for the candidates (",
+        absl::StrJoin(model->candidates(), ", "), "; ",
+        model->action_space().size(),
+        " actions), but this switching planner's candidates are (",
+        absl::StrJoin(candidates, ", "), ")"));
+  }
+  return std::unique_ptr<PlannerSwitch>(
+      new LearnedSwitch(candidates, *std::move(model)));
+}
+
+LearnedSwitch::LearnedSwitch(const std::vector<std::string>& candidates,
+                             PolicyModel model)
+    : PlannerSwitch("learned", candidates),
+      model_(std::move(model)),
+      observation_(model_.observation_size()) {}
+
+absl::StatusOr<int> LearnedSwitch::DoChoose(const SwitchContext& context) {
+  const SwitchObservation& in = *context.observation;
+  const int beams = model_.layout().scan_sizes(0);
+  for (const Scan* scan : {in.static_scan, in.dynamic_scan}) {
+    if (scan == nullptr || scan->size() < beams || scan->size() % beams != 0) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "learned switch: a scan of ", scan == nullptr ? 0 : scan->size(),
+          " beams for a model of ", beams, " (need a multiple)"));
+    }
+  }
+  const RobotModel robot =
+      context.robot != nullptr ? *context.robot : RobotModel();
+  BuildSwitchObservation(model_.observation_spec(), model_.layout(), robot, in,
+                         observation_.data());
+  logits_ = model_.Head(observation_.data());
+  return static_cast<int>(std::max_element(logits_.begin(), logits_.end()) -
+                          logits_.begin());
+}
+
+AIO_REGISTER_PLANNER_SWITCH(kLearned, "learned", &LearnedSwitch::Create);
+
+}  // namespace aio
