@@ -85,6 +85,7 @@ cc_binary(
         "//core:process_setup",
         "//proto:text_spec",
         "//third_party:absl_flags",
+        ":planners",
     ],
 )
 
