@@ -111,6 +111,7 @@ cc_binary(
     srcs = ["switch_benchmark.cc"],
     data = [
         "//data:arena_eval",
+        "//learning/models/aio:teb_drl",
         "//learning/models/drl:drl_policy",
     ],
     deps = [

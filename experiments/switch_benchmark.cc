@@ -3,7 +3,8 @@
 //  - one switch decision (switch observation + choice) for the rule switch
 //    and for a network of the paper's switch size (two Conv1d scan
 //    branches 32@8/4 -> 64@4/2 -> 64@3/1 -> 64, MLPs 128-128; random
-//    weights, torch-free inference as deployed), target <= 0.1 ms;
+//    weights, torch-free inference as deployed) and the shipped learned
+//    switch (learning/models/aio/teb_drl), target <= 0.1 ms;
 //  - the whole control iteration with the switch in the episode loop
 //    (perception + global plan + switch + the active planner; the physics
 //    step is excluded), median and p95 as counters, on the original indoor
@@ -153,6 +154,36 @@ void BM_LearnedSizeDecision(benchmark::State& state) {
 // 90 = min-pooled 4:1, ObservationSpec.scan_beams).
 BENCHMARK(BM_LearnedSizeDecision)->Arg(360)->Arg(90);
 
+constexpr char kLearned[] =
+    "name: \"aio_learned\" aio { switch { learned {} } candidates { teb { "
+    "evasion { horizon_s: 5 } } } candidates { drl {} } }";
+
+// The shipped learned switch (learning/models/aio/teb_drl), as deployed:
+// switch observation + the exported network + argmax.
+void BM_LearnedDecision(benchmark::State& state) {
+  Scene scene;
+  std::unique_ptr<LocalPlanner> rule;
+  const NavigationFrame frame = FrameAfterFiveSeconds(scene, &rule);
+  proto::LocalPlannerConfig config;
+  ParseTextSpec(kLearned, "planner", &config).IgnoreError();
+  auto sw = CreatePlannerSwitch(config.aio().switch_(), {"teb", "drl"});
+  if (!sw.ok()) {
+    state.SkipWithError(std::string(sw.status().message()).c_str());
+    return;
+  }
+  const RobotModel robot = RobotModelFromSpec(scene.spec.robot());
+  for (auto _ : state) {
+    const SwitchObservation obs =
+        MakeSwitchObservation(frame.input, frame.static_scan, frame.dynamic_scan);
+    SwitchContext ctx;
+    ctx.observation = &obs;
+    ctx.input = &frame.input;
+    ctx.robot = &robot;
+    benchmark::DoNotOptimize((*sw)->Choose(ctx));
+  }
+}
+BENCHMARK(BM_LearnedDecision);
+
 // Closed loop: each iteration is one control step of the episode loop; the
 // counters are the per-step perception + planning times it recorded.
 void ControlIteration(benchmark::State& state, const char* planner_text) {
@@ -173,6 +204,7 @@ void ControlIteration(benchmark::State& state, const char* planner_text) {
   state.counters["p95_ms"] = Percentile(ms, 95);
 }
 BENCHMARK_CAPTURE(ControlIteration, aio_rule, kRule);
+BENCHMARK_CAPTURE(ControlIteration, aio_learned, kLearned);
 BENCHMARK_CAPTURE(ControlIteration, aio_oracle,
                   "name: \"aio_oracle\" aio { switch { oracle {} } candidates "
                   "{ teb { evasion { horizon_s: 5 } } } candidates { drl {} } }");

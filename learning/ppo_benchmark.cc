@@ -10,10 +10,13 @@
 #include <ctime>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
 #include "core/file_io.h"
 #include "core/process_setup.h"
 #include "learning/env/vec_env.h"
@@ -35,6 +38,47 @@ double Now() {
   return std::chrono::duration<double>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+// Where the time of the last `updates` rows of metrics.csv went: the
+// rollout (policy forward passes + env steps, and inside the steps the
+// planner calls), and the PPO update.
+void PrintBreakdown(const std::string& metrics_path, int updates, int threads) {
+  absl::StatusOr<std::string> text = ReadFileToString(metrics_path);
+  if (!text.ok()) return;
+  std::vector<std::string> lines = absl::StrSplit(*text, '\n', absl::SkipEmpty());
+  if (lines.size() < 2) return;
+  const std::vector<std::string> header = absl::StrSplit(lines[0], ',');
+  auto column = [&](const std::string& name) {
+    return std::find(header.begin(), header.end(), name) - header.begin();
+  };
+  const size_t cols[5] = {static_cast<size_t>(column("rollout_s")),
+                          static_cast<size_t>(column("update_s")),
+                          static_cast<size_t>(column("act_s")),
+                          static_cast<size_t>(column("env_s")),
+                          static_cast<size_t>(column("planner_cpu_s"))};
+  double sum[5] = {0, 0, 0, 0, 0};
+  const size_t first = lines.size() > static_cast<size_t>(updates) + 1
+                           ? lines.size() - updates
+                           : 1;
+  for (size_t i = first; i < lines.size(); ++i) {
+    const std::vector<std::string> f = absl::StrSplit(lines[i], ',');
+    for (int k = 0; k < 5; ++k) {
+      double v = 0;
+      if (cols[k] < f.size() && absl::SimpleAtod(f[cols[k]], &v)) sum[k] += v;
+    }
+  }
+  const double total = sum[0] + sum[1];
+  if (total <= 0) return;
+  const double env_cpu = sum[3] * std::max(1, threads);
+  std::printf(
+      "  where the time goes (wall): rollout %.2f s (%.0f%%: policy forward "
+      "%.2f s, env steps %.2f s), PPO update %.2f s (%.0f%%)\n"
+      "  inside the env steps (%.2f CPU-s on %d threads): planner calls "
+      "%.2f CPU-s (%.0f%%), physics + perception + bookkeeping the rest\n",
+      sum[0], 100 * sum[0] / total, sum[2], sum[3], sum[1],
+      100 * sum[1] / total, env_cpu, std::max(1, threads), sum[4],
+      100 * sum[4] / std::max(1e-9, env_cpu));
 }
 
 int LoopBenchmark(learning::TrainSpec spec) {
@@ -72,6 +116,10 @@ int LoopBenchmark(learning::TrainSpec spec) {
       "  process CPU %.2f s (%.2f cores busy on average): %.0f env steps per "
       "CPU-second\n",
       cpu, cpu / dt, steps / cpu);
+  PrintBreakdown(opt.out_dir + "/metrics.csv", opt.max_updates,
+                 spec.threads() > 0
+                     ? spec.threads()
+                     : static_cast<int>(std::thread::hardware_concurrency()));
   return 0;
 }
 

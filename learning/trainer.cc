@@ -97,6 +97,10 @@ class TrainRun {
   std::string ckpt_dir_;
   std::ofstream metrics_, eval_csv_;
   double start_time_ = 0, wall_offset_ = 0, rollout_s_ = 0, update_s_ = 0;
+  // Where the rollout's time went: the policy's forward passes and the
+  // environments' stepping (wall), and the planner calls inside the steps
+  // (summed over environments: CPU-seconds across the worker threads).
+  double act_s_ = 0, env_s_ = 0, planner_cpu_s_ = 0;
   int64_t steps_at_start_ = 0;
 };
 
@@ -133,7 +137,8 @@ absl::Status TrainRun::Setup() {
     metrics_ << "update,env_steps,episodes,wall_s,steps_per_s,mean_return,"
                 "success_rate,collision_rate,timeout_rate,mean_episode_steps,"
                 "stage,policy_loss,value_loss,entropy,approx_kl,clip_fraction,"
-                "explained_variance,grad_norm,rollout_s,update_s\n";
+                "explained_variance,grad_norm,rollout_s,update_s,act_s,env_s,"
+                "planner_cpu_s\n";
     eval_csv_ << "update,env_steps,stage,episodes,success_rate,collision_rate,"
                  "timeout_rate,mean_return,mean_episode_steps\n";
   }
@@ -186,8 +191,11 @@ absl::Status TrainRun::CollectRollout() {
   const int n = vec_->num_envs(), d = vec_->observation_size(),
             a = vec_->action_dim();
   std::vector<EnvStepInfo> infos;
+  act_s_ = env_s_ = planner_cpu_s_ = 0.0;
   for (int t = 0; t < rollout_.num_steps; ++t) {
+    const double t0 = Now();
     agent_->Act(vec_->observations(), n, false, true, &act_);
+    act_s_ += Now() - t0;
     const size_t base = static_cast<size_t>(t) * n;
     std::copy(act_.normalized.begin(), act_.normalized.end(),
               rollout_.observations.begin() + base * d);
@@ -197,8 +205,11 @@ absl::Status TrainRun::CollectRollout() {
               rollout_.log_probs.begin() + base);
     std::copy(act_.values.begin(), act_.values.end(),
               rollout_.values.begin() + base);
+    const double t1 = Now();
     RETURN_IF_ERROR(vec_->Step(act_.actions, curriculum_.stage(), &infos));
+    env_s_ += Now() - t1;
     for (int e = 0; e < n; ++e) {
+      planner_cpu_s_ += infos[e].step_planner_ms * 1e-3;
       rollout_.rewards[base + e] = infos[e].reward;
       rollout_.dones[base + e] = infos[e].done;
       if (!infos[e].done) continue;
@@ -313,14 +324,14 @@ void TrainRun::WriteMetrics(const UpdateStats& st) {
                      std::max(1e-9, Now() - start_time_);
   metrics_ << absl::StrFormat(
       "%d,%d,%d,%.1f,%.0f,%.4f,%.4f,%.4f,%.4f,%.1f,%d,%.5f,%.5f,%.5f,%.5f,%.4f,"
-      "%.4f,%.4f,%.3f,%.3f\n",
+      "%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
       state_.updates(), state_.env_steps(), state_.episodes(), wall, sps,
       window_.MeanReturn(), window_.Rate(EpisodeOutcome::kSuccess),
       window_.Rate(EpisodeOutcome::kCollision),
       window_.Rate(EpisodeOutcome::kTimeout), window_.MeanSteps(),
       curriculum_.stage(), st.policy_loss, st.value_loss, st.entropy,
       st.approx_kl, st.clip_fraction, st.explained_variance, st.grad_norm,
-      rollout_s_, update_s_);
+      rollout_s_, update_s_, act_s_, env_s_, planner_cpu_s_);
   metrics_.flush();
 }
 

@@ -1,12 +1,15 @@
 // Every experiment spec shipped in experiments/specs loads as the `run`
 // binary would use it: it parses, validates, every world builds, episode
-// layouts sample, and every planner it names can be created. (The train_*
-// specs are TrainSpecs, checked by learning's own tests.)
+// layouts sample, and every planner it names can be created; every
+// training spec (train_*) parses, validates, and its first environment
+// builds (maps, candidates) and starts an episode.
 
 #include <string>
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "learning/env/nav_env.h"
+#include "learning/trainer.h"
 #include "planning/local/local_planner_registry.h"
 #include "proto/experiment_spec.pb.h"
 #include "proto/experiment_spec_validation.h"
@@ -49,7 +52,29 @@ INSTANTIATE_TEST_SUITE_P(
     Specs, ShippedSpecTest,
     testing::Values("default", "arena_eval_teb", "arena_eval_mpc",
                     "arena_eval_dwa", "arena_eval_drl", "arena_eval_rlca",
-                    "arena_eval_cadrl", "arena_aio_protocol"));
+                    "arena_eval_cadrl", "arena_aio_protocol", "arena_eval_aio",
+                    "arena_eval_aio_fast", "arena_eval_aio_learned"));
+
+class ShippedTrainSpecTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedTrainSpecTest, LoadsAndStartsAnEpisode) {
+  const std::string path = "experiments/specs/" + GetParam() + ".textproto";
+  learning::TrainSpec spec;
+  const absl::Status read = ReadTextSpecFile(path, &spec);
+  ASSERT_TRUE(read.ok()) << read;
+  const absl::Status valid = ValidateTrainSpec(spec);
+  ASSERT_TRUE(valid.ok()) << path << ": " << valid;
+  auto env = NavEnv::Create(spec, 0);
+  ASSERT_TRUE(env.ok()) << path << ": " << env.status();
+  const absl::Status reset = (*env)->Reset(0, 0);
+  EXPECT_TRUE(reset.ok()) << path << ": " << reset;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TrainSpecs, ShippedTrainSpecTest,
+    testing::Values("train_drl", "train_drl_finetune", "train_drl_protocol",
+                    "train_drl_protocol_finetune", "train_rlca", "train_cadrl",
+                    "train_aio", "train_aio_paper"));
 
 }  // namespace
 }  // namespace aio

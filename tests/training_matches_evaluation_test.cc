@@ -1,7 +1,12 @@
 // The training environment and the evaluation runner step the same episode
 // loop: for the same spec, seed and planner they drive the identical
-// trajectory (pose at every control step, outcome, path length).
+// trajectory (pose at every control step, outcome, path length). For the
+// learned switch: the env driven by the shipped switch model's choices
+// (through the CommandedSwitch, as in training) and the runner with
+// `switch { learned {} }` (as deployed) drive the identical trajectory.
 
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,7 +15,9 @@
 #include "absl/strings/str_split.h"
 #include "experiments/episode_runner.h"
 #include "gtest/gtest.h"
+#include "core/file_io.h"
 #include "learning/env/nav_env.h"
+#include "learning/ppo/policy_model.h"
 #include "perception/costmap.h"
 #include "proto/text_spec.h"
 
@@ -19,13 +26,14 @@ namespace {
 
 // A short arena episode (sampled start and goal, 5 pedestrians on the
 // original's clock) driven by one planner, one control step per decision.
-learning::TrainSpec Spec(const std::string& planner) {
+learning::TrainSpec Spec(const std::string& planner, int steps_per_decision,
+                         const std::string& observation) {
   learning::TrainSpec spec;
   const std::string text = absl::StrFormat(R"pb(
     seed: 7
     episodes_per_map: 1
-    action { kind: DISCRETE_PLANNER control_steps_per_decision: 1 }
-    observation { kind: SWITCH }
+    action { kind: DISCRETE_PLANNER control_steps_per_decision: %d }
+    observation { %s }
     world {
       worlds {
         arena_scenario {
@@ -39,17 +47,24 @@ learning::TrainSpec Spec(const std::string& planner) {
       global_planner { astar {} replan_period_s: 1.0 subgoal_lookahead_m: 3.5 }
       planners { %s }
     }
-  )pb", planner);
+  )pb", steps_per_decision, observation, planner);
   const absl::Status s = ParseTextSpec(text, "identity_test", &spec);
   EXPECT_TRUE(s.ok()) << s;
   return spec;
 }
 
-// "x,y,theta" per control step, from the training environment.
-std::vector<std::string> EnvTrajectory(NavEnv& env, std::string* outcome) {
+// "x,y,theta" after every decision, from the training environment; the
+// action is 0 or, with a model, its choice on the env's observation.
+std::vector<std::string> EnvTrajectory(NavEnv& env, PolicyModel* model,
+                                       std::string* outcome) {
   std::vector<std::string> poses;
-  const float action[1] = {0.0f};
+  float action[1] = {0.0f};
+  std::vector<float> obs(env.observation_size());
   for (int k = 0; k < 10000; ++k) {
+    if (model != nullptr) {
+      env.Observe(obs.data());
+      model->Act(obs.data(), action);
+    }
     const EnvStepInfo info = env.Step(action);
     const Pose2 p = env.world().robot_pose();
     poses.push_back(absl::StrFormat("%.4f,%.4f,%.4f", p.x, p.y, p.theta));
@@ -76,13 +91,23 @@ std::vector<std::string> RunnerTrajectory(const std::string& csv) {
   return poses;
 }
 
-void ExpectSameEpisode(const std::string& planner) {
-  const learning::TrainSpec spec = Spec(planner);
+void ExpectSameEpisode(const std::string& planner, int steps_per_decision = 1,
+                       const std::string& observation = "kind: SWITCH",
+                       const std::string& model_path = "") {
+  const learning::TrainSpec spec =
+      Spec(planner, steps_per_decision, observation);
   auto env = NavEnv::Create(spec, 0);
   ASSERT_TRUE(env.ok()) << env.status();
   ASSERT_TRUE((*env)->Reset(0, 0).ok());
+  std::optional<PolicyModel> model;
+  if (!model_path.empty()) {
+    auto loaded = PolicyModel::Load(ResolveInputPath(model_path));
+    ASSERT_TRUE(loaded.ok()) << loaded.status();
+    model.emplace(std::move(*loaded));
+  }
   std::string env_outcome;
-  const std::vector<std::string> trained = EnvTrajectory(**env, &env_outcome);
+  const std::vector<std::string> trained =
+      EnvTrajectory(**env, model ? &*model : nullptr, &env_outcome);
   const double env_path = (*env)->loop().tracker().path_length_m();
 
   auto costmap = Costmap::Create((*env)->map().grid, spec.world().perception());
@@ -95,10 +120,14 @@ void ExpectSameEpisode(const std::string& planner) {
   const std::vector<std::string> evaluated =
       RunnerTrajectory(recording.trajectory_csv);
 
-  ASSERT_GT(trained.size(), 20u);
-  ASSERT_EQ(trained.size(), evaluated.size());
+  ASSERT_GT(trained.size() * steps_per_decision, 20u);
+  // The env reports the pose after each decision's last control step.
+  ASSERT_EQ(trained.size(),
+            (evaluated.size() + steps_per_decision - 1) / steps_per_decision);
   for (size_t k = 0; k < trained.size(); ++k) {
-    ASSERT_EQ(trained[k], evaluated[k]) << "control step " << k;
+    const size_t step =
+        std::min(evaluated.size() - 1, (k + 1) * steps_per_decision - 1);
+    ASSERT_EQ(trained[k], evaluated[step]) << "control step " << step;
   }
   EXPECT_EQ(env_outcome, row.outcome);
   EXPECT_DOUBLE_EQ(env_path, row.path_length_m);
@@ -111,6 +140,14 @@ TEST(TrainingMatchesEvaluation, TebTrajectoryIsIdentical) {
 TEST(TrainingMatchesEvaluation, RuleSwitchTrajectoryIsIdentical) {
   ExpectSameEpisode(
       "aio { switch { rule {} } candidates { teb {} } candidates { drl {} } }");
+}
+
+TEST(TrainingMatchesEvaluation, LearnedSwitchTrajectoryIsIdentical) {
+  ExpectSameEpisode(
+      "name: \"aio_learned\" aio { switch { learned {} } candidates { teb { "
+      "evasion { horizon_s: 5 } } } candidates { drl {} } }",
+      5, "kind: SWITCH scan_beams: 90 include_velocity: true",
+      "learning/models/aio/teb_drl/switch_policy.pb");
 }
 
 }  // namespace

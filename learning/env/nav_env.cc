@@ -264,6 +264,7 @@ ControlStep NavEnv::ControlOnce(const float* action) {
 
 EnvStepInfo NavEnv::Step(const float* action) {
   EnvStepInfo info;
+  const double planner_ms_before = planner_ms_;
   for (int k = 0; k < spec_.action().control_steps_per_decision(); ++k) {
     const NavigationFrame& frame = loop_->Perceive();
     // The subgoal steered towards and the path before this step's replan.
@@ -289,6 +290,7 @@ EnvStepInfo NavEnv::Step(const float* action) {
   }
   ++decisions_;
   episode_return_ += info.reward;
+  info.step_planner_ms = planner_ms_ - planner_ms_before;
   if (info.done) {
     info.episode_return = episode_return_;
     info.episode_steps = decisions_;

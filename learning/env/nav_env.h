@@ -63,6 +63,8 @@ struct EnvStepInfo {
   double path_length_m = 0.0;  // travelled
   // DISCRETE_PLANNER: wall time of the local planners' Plan() calls.
   double planner_ms = 0.0;
+  // The same for this step only (every step, done or not).
+  double step_planner_ms = 0.0;
   int planner_calls = 0;
 };
 

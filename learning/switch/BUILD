@@ -17,6 +17,8 @@ cc_library(
     name = "learned_switch",
     srcs = ["learned_switch.cc"],
     hdrs = ["learned_switch.h"],
+    # The shipped model, so that `learned {}` works with the default path.
+    data = ["//learning/models/aio:teb_drl"],
     alwayslink = True,
     deps = [
         "//core:file_io",

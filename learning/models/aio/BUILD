@@ -1,0 +1,12 @@
+# The shipped learned switches (ExportedPolicy files with their candidate
+# lists) and the specs that trained them; see README.md.
+package(default_visibility = ["//visibility:public"])
+
+# TEB + DRL (the paper's pair): `planners { aio { switch { learned {} }
+# candidates { teb { evasion { horizon_s: 5 } } } candidates { drl {} } } }`.
+filegroup(
+    name = "teb_drl",
+    srcs = ["teb_drl/switch_policy.pb"],
+)
+
+exports_files(glob(["*/train_spec.textproto"]))
