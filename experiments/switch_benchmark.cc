@@ -93,19 +93,26 @@ NavigationFrame FrameAfterFiveSeconds(Scene& scene, std::unique_ptr<LocalPlanner
   return scene.loop->Perceive();
 }
 
+// One decision as the switching planner makes it: the switch observation
+// from the frame, then the switch's choice.
+absl::StatusOr<int> Decide(PlannerSwitch& sw, const NavigationFrame& frame,
+                           const RobotModel& robot) {
+  const SwitchObservation obs =
+      MakeSwitchObservation(frame.input, frame.static_scan, frame.dynamic_scan);
+  SwitchContext ctx;
+  ctx.observation = &obs;
+  ctx.input = &frame.input;
+  ctx.robot = &robot;
+  return sw.Choose(ctx);
+}
+
 void BM_RuleDecision(benchmark::State& state) {
   Scene scene;
   std::unique_ptr<LocalPlanner> planner;
   const NavigationFrame frame = FrameAfterFiveSeconds(scene, &planner);
   auto sw = static_cast<SwitchingPlanner&>(*planner).planner_switch().Clone();
-  for (auto _ : state) {
-    const SwitchObservation obs =
-        MakeSwitchObservation(frame.input, frame.static_scan, frame.dynamic_scan);
-    SwitchContext ctx;
-    ctx.observation = &obs;
-    ctx.input = &frame.input;
-    benchmark::DoNotOptimize(sw->Choose(ctx));
-  }
+  const RobotModel robot = RobotModelFromSpec(scene.spec.robot());
+  for (auto _ : state) benchmark::DoNotOptimize(Decide(*sw, frame, robot));
 }
 BENCHMARK(BM_RuleDecision);
 
@@ -172,15 +179,7 @@ void BM_LearnedDecision(benchmark::State& state) {
     return;
   }
   const RobotModel robot = RobotModelFromSpec(scene.spec.robot());
-  for (auto _ : state) {
-    const SwitchObservation obs =
-        MakeSwitchObservation(frame.input, frame.static_scan, frame.dynamic_scan);
-    SwitchContext ctx;
-    ctx.observation = &obs;
-    ctx.input = &frame.input;
-    ctx.robot = &robot;
-    benchmark::DoNotOptimize((*sw)->Choose(ctx));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(Decide(**sw, frame, robot));
 }
 BENCHMARK(BM_LearnedDecision);
 
