@@ -110,8 +110,6 @@ class NavEnv {
     return commanded_ != nullptr ? commanded_->candidates()
                                  : std::vector<std::string>();
   }
-  // DISCRETE_PLANNER: the switching planner (usage, switches); else null.
-  const SwitchingPlanner* switching_planner() const { return switching_.get(); }
 
  private:
   NavEnv(const learning::TrainSpec& spec, int env_index, uint64_t salt);

@@ -21,9 +21,8 @@ cc_library(
     data = ["//learning/models/aio:teb_drl"],
     alwayslink = True,
     deps = [
-        "//core:file_io",
-        "//core:status_macros",
         "//learning/env:agent_io",
+        "//learning/planners/common:learned_model",
         "//learning/ppo:policy_model",
         "//planning/switch:planner_switch",
         "//third_party:absl",

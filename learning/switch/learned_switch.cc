@@ -4,43 +4,34 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "core/file_io.h"
-#include "core/status_macros.h"
 #include "learning/env/agent_io.h"
+#include "learning/planners/common/learned_model.h"
 
 namespace aio {
 
 absl::StatusOr<std::unique_ptr<PlannerSwitch>> LearnedSwitch::Create(
     const planning::PlannerSwitchConfig& config,
     const std::vector<std::string>& candidates) {
-  const std::string path = ResolveInputPath(config.learned().model_path());
-  const std::string field = absl::StrCat("learned.model_path: ", path, ": ");
-  absl::StatusOr<PolicyModel> model = PolicyModel::Load(path);
-  if (!model.ok()) {
-    return absl::Status(model.status().code(),
-                        absl::StrCat("learned.model_path: ",
-                                     model.status().message()));
-  }
-  const learning::ObservationSpec& spec = model->observation_spec();
-  if (model->action_space().kind() != learning::ActionSpace::CATEGORICAL ||
-      spec.kind() != learning::ObservationSpec::SWITCH) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        field,
-        "not a switch policy (need a categorical action and observation "
-        "kind SWITCH; a local planner's model goes into drl/rlca/cadrl)"));
-  }
-  if (absl::Status s = CheckModelLayout(spec, model->layout()); !s.ok()) {
-    return absl::InvalidArgumentError(absl::StrCat(field, s.message()));
-  }
-  if (model->candidates() != candidates ||
-      model->action_space().size() != static_cast<int>(candidates.size())) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        field, "trained for the candidates (",
-        absl::StrJoin(model->candidates(), ", "), "; ",
-        model->action_space().size(),
-        " actions), but this switching planner's candidates are (",
-        absl::StrJoin(candidates, ", "), ")"));
-  }
+  absl::StatusOr<PolicyModel> model = LoadCheckedModel(
+      "learned.model_path", config.learned().model_path(),
+      [&](const PolicyModel& m) -> std::string {
+        if (m.action_space().kind() != learning::ActionSpace::CATEGORICAL ||
+            m.observation_spec().kind() != learning::ObservationSpec::SWITCH) {
+          return "not a switch policy (need a categorical action and "
+                 "observation kind SWITCH; a local planner's model goes into "
+                 "drl/rlca/cadrl)";
+        }
+        if (m.candidates() != candidates ||
+            m.action_space().size() != static_cast<int>(candidates.size())) {
+          return absl::StrCat(
+              "trained for the candidates (", absl::StrJoin(m.candidates(), ", "),
+              "; ", m.action_space().size(),
+              " actions), but this switching planner's candidates are (",
+              absl::StrJoin(candidates, ", "), ")");
+        }
+        return "";
+      });
+  if (!model.ok()) return model.status();
   return std::unique_ptr<PlannerSwitch>(
       new LearnedSwitch(candidates, *std::move(model)));
 }
@@ -61,10 +52,11 @@ absl::StatusOr<int> LearnedSwitch::DoChoose(const SwitchContext& context) {
           " beams for a model of ", beams, " (need a multiple)"));
     }
   }
-  const RobotModel robot =
-      context.robot != nullptr ? *context.robot : RobotModel();
-  BuildSwitchObservation(model_.observation_spec(), model_.layout(), robot, in,
-                         observation_.data());
+  static const RobotModel kDefaultRobot;
+  BuildSwitchObservation(model_.observation_spec(), model_.layout(),
+                         context.robot != nullptr ? *context.robot
+                                                  : kDefaultRobot,
+                         in, observation_.data());
   logits_ = model_.Head(observation_.data());
   return static_cast<int>(std::max_element(logits_.begin(), logits_.end()) -
                           logits_.begin());

@@ -56,8 +56,6 @@ class SwitchingPlanner : public LocalPlanner {
   int decisions() const { return decisions_; }
   int switches() const { return switches_; }
   const PlannerSwitch& planner_switch() const { return *switch_; }
-  PlannerSwitch* mutable_planner_switch() { return switch_.get(); }
-  const proto::SwitchingPlannerConfig& config() const { return config_; }
   const std::vector<std::unique_ptr<LocalPlanner>>& candidates() const {
     return candidates_;
   }

@@ -1,11 +1,16 @@
 # What the learned local planners (drl, rlca, cadrl) share: model loading
-# and checks, and the observation input of a planning call.
+# and checks (also the learned switch's), and the observation input of a
+# planning call.
 package(default_visibility = ["//learning/planners:__subpackages__"])
 
 cc_library(
     name = "learned_model",
     srcs = ["learned_model.cc"],
     hdrs = ["learned_model.h"],
+    visibility = [
+        "//learning/planners:__subpackages__",
+        "//learning/switch:__pkg__",
+    ],
     deps = [
         "//core:file_io",
         "//learning/env:agent_io",

@@ -1,5 +1,6 @@
 #pragma once
-// What the learned local planners (drl/, rlca/, cadrl/) share: loading and
+// What the learned local planners (drl/, rlca/, cadrl/) share (and, for
+// LoadCheckedModel, the learned switch): loading and
 // checking their exported policy, and turning a planning call into the
 // observation input the training environment built (learning/env/agent_io).
 //
@@ -21,6 +22,16 @@
 #include "planning/local/local_planner.h"
 
 namespace aio {
+
+// Resolves `model_path`, loads it, runs `check_kind` (the caller's
+// requirement on the model's kind; a non-empty return is the reason it is
+// refused) and then checks its stored layout against its observation spec.
+// Errors start "<field>: " and name the file: NotFound / DataLoss from the
+// loader, InvalidArgument for the wrong kind or a bad layout. What the
+// learned planners and the learned switch share.
+absl::StatusOr<PolicyModel> LoadCheckedModel(
+    absl::string_view field, const std::string& model_path,
+    const std::function<std::string(const PolicyModel&)>& check_kind);
 
 absl::StatusOr<PolicyModel> LoadLearnedPlannerModel(
     absl::string_view planner, const std::string& model_path,
