@@ -78,3 +78,24 @@ cc_library(
         "//core:robot_model",
     ],
 )
+
+cc_library(
+    name = "field_path",
+    srcs = ["field_path.cc"],
+    hdrs = ["field_path.h"],
+    deps = [
+        "//third_party:absl",
+        "@com_google_protobuf//:protobuf",
+    ],
+)
+
+cc_test(
+    name = "field_path_test",
+    srcs = ["test/field_path_test.cc"],
+    deps = [
+        ":experiment_spec_cc_proto",
+        ":field_path",
+        ":text_spec",
+        "//third_party:gtest_main",
+    ],
+)
