@@ -1,6 +1,9 @@
 # experiments/: runs specs end to end and writes results. Nothing includes it.
 package(default_visibility = ["//visibility:private"])
 
+# Every local planner that experiments can name in a spec.
+PLANNERS = ["//learning:planners"]
+
 cc_library(
     name = "results_table",
     visibility = ["//tests:__subpackages__"],
@@ -78,14 +81,90 @@ cc_library(
     ],
 )
 
-# Every local planner that experiments can name in a spec.
-PLANNERS = ["//learning:planners"]
+proto_library(
+    name = "sweep_spec_proto",
+    srcs = ["sweep_spec.proto"],
+    deps = [
+        "//learning:train_spec_proto",
+        "//proto:experiment_spec_proto",
+    ],
+)
+
+cc_proto_library(
+    name = "sweep_spec_cc_proto",
+    visibility = ["//tests:__subpackages__"],
+    deps = [":sweep_spec_proto"],
+)
+
+cc_library(
+    name = "git_revision",
+    srcs = ["git_revision.cc"],
+    hdrs = ["git_revision.h"],
+)
+
+cc_library(
+    name = "sweep_runner",
+    visibility = ["//tests:__subpackages__"],
+    srcs = ["sweep_runner.cc"],
+    hdrs = ["sweep_runner.h"],
+    deps = [
+        ":experiment_runner",
+        ":sweep_spec_cc_proto",
+        "//core:file_io",
+        "//core:status_macros",
+        "//learning:train_spec_cc_proto",
+        "//learning:trainer",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:field_path",
+        "//proto:text_spec",
+        "//third_party:absl",
+    ],
+)
+
+cc_test(
+    name = "sweep_test",
+    srcs = ["test/sweep_test.cc"],
+    deps = [
+        ":sweep_runner",
+        "//core:file_io",
+        "//proto:text_spec",
+        "//third_party:absl",
+        "//third_party:gtest_main",
+    ] + PLANNERS,
+)
+
+
+# The shipped sweeps, for the test that resolves them.
+filegroup(
+    name = "sweeps",
+    srcs = glob(["sweeps/*.textproto"]),
+    visibility = ["//tests:__subpackages__"],
+)
 
 # The shipped specs, for tests that check they load.
 filegroup(
     name = "specs",
     srcs = glob(["specs/*.textproto"]),
     visibility = ["//tests:__subpackages__"],
+)
+
+# Sweeps: bazel run //experiments:sweep -- --sweep=FILE --out=DIR
+cc_binary(
+    name = "sweep",
+    srcs = ["sweep_main.cc"],
+    data = [
+        "//data:arena_eval",
+    ] + glob(["specs/*.textproto", "sweeps/*.textproto"]),
+    deps = [
+        ":git_revision",
+        ":sweep_runner",
+        ":sweep_spec_cc_proto",
+        "//core:file_io",
+        "//core:process_setup",
+        "//proto:text_spec",
+        "//third_party:absl",
+        "//third_party:absl_flags",
+    ] + PLANNERS,
 )
 
 cc_binary(
@@ -97,6 +176,7 @@ cc_binary(
     deps = [
         "//core:process_setup",
         ":experiment_runner",
+        ":git_revision",
         "//core:file_io",
         "//proto:experiment_spec_cc_proto",
         "//proto:text_spec",

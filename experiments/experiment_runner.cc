@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -73,11 +74,35 @@ absl::StatusOr<std::vector<PreparedWorld>> PrepareWorlds(
   return worlds;
 }
 
-// Reads the partial log of an interrupted run (a torn last line dropped);
-// a missing or unreadable file means nothing was done.
-std::vector<EpisodeRow> ReadPartial(const std::string& path) {
-  absl::StatusOr<std::vector<EpisodeRow>> rows = ReadEpisodesFile(path);
-  return rows.ok() ? *std::move(rows) : std::vector<EpisodeRow>{};
+// Reads the partial log of an interrupted run for --resume. A missing file
+// means nothing was done; a torn last line (a kill mid-row) is cut off the
+// file, so the rows appended next start on a line of their own; a log that
+// does not parse is an error (resuming over it would silently redo or
+// duplicate episodes).
+absl::StatusOr<std::vector<EpisodeRow>> ReadPartial(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::vector<EpisodeRow>{};
+  ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
+  const size_t keep = text.empty() || text.back() == '\n'
+                          ? text.size()
+                          : (text.find_last_of('\n') == std::string::npos
+                                 ? 0
+                                 : text.find_last_of('\n') + 1);
+  if (keep < text.size()) {
+    std::filesystem::resize_file(path, keep, ec);
+    if (ec) {
+      return absl::PermissionDeniedError(
+          absl::StrCat(path, ": cannot cut the torn last line: ", ec.message()));
+    }
+  }
+  absl::StatusOr<std::vector<EpisodeRow>> rows =
+      ParseEpisodesCsv(text.substr(0, keep), path);
+  if (!rows.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "cannot resume: ", rows.status().message(),
+        " (move the file away to start the run over)"));
+  }
+  return rows;
 }
 
 }  // namespace
@@ -212,7 +237,8 @@ absl::Status RunJobs(const proto::ExperimentSpec& spec, const RunOptions& option
   if (partial == nullptr) {
     return absl::PermissionDeniedError(absl::StrCat(partial_path, ": cannot open"));
   }
-  if (!options.resume || rows->empty()) std::fputs(EpisodesCsvHeader().c_str(), partial);
+  std::fseek(partial, 0, SEEK_END);
+  if (std::ftell(partial) == 0) std::fputs(EpisodesCsvHeader().c_str(), partial);
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1u, std::thread::hardware_concurrency());
@@ -257,18 +283,30 @@ absl::Status WriteResults(const RunOptions& options,
                                   SummaryToCsv(summary)));
   auto reference = ReadFileToString(
       ResolveInputPath("data/arena_eval/reference_results.csv"));
-  std::printf("%s", FormatSummaryTable(summary, reference.ok() ? *reference : "").c_str());
+  if (options.print_summary) {
+    std::printf("%s", FormatSummaryTable(summary, reference.ok() ? *reference : "").c_str());
+  }
   for (const EpisodeRow& r : rows) {
     if (r.outcome == "error") {
       std::fprintf(stderr, "episode error: %s %s #%d: %s\n", r.planner.c_str(),
                    r.map.c_str(), r.episode, r.note.c_str());
     }
   }
-  std::printf("results: %s/{episodes,summary}.csv\n", options.out_dir.c_str());
+  if (options.print_summary) {
+    std::printf("results: %s/{episodes,summary}.csv\n", options.out_dir.c_str());
+  }
   return absl::OkStatus();
 }
 
 }  // namespace
+
+absl::Status CheckExperimentSpec(const proto::ExperimentSpec& spec,
+                                 const std::string& source) {
+  proto::ExperimentSpec resolved = spec;
+  RunOptions options;
+  options.spec_source = source;
+  return ResolveAndCheck(options, &resolved).status();
+}
 
 absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
                            const RunOptions& options) {
@@ -287,7 +325,7 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
   std::vector<EpisodeRow> rows;
   std::set<std::tuple<std::string, int, int>> done;
   if (options.resume) {
-    rows = ReadPartial(JoinPath(options.out_dir, "episodes.partial.csv"));
+    ASSIGN_OR_RETURN(rows, ReadPartial(JoinPath(options.out_dir, "episodes.partial.csv")));
     for (const EpisodeRow& r : rows) done.insert({r.planner, r.world_index, r.episode});
   }
   const std::vector<Job> jobs = PlanJobs(spec, options, labels, done);

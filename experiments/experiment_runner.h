@@ -22,6 +22,7 @@ struct RunOptions {
   int shard_index = 0;     // run episodes with index % shard_count == index
   int shard_count = 1;
   bool quiet = false;      // no progress line
+  bool print_summary = true;  // the summary table on stdout at the end
   // Record per-step trajectories of the first N episodes of every
   // (planner, world) to <out_dir>/trajectories/ (0: none).
   int trajectories = 0;
@@ -30,6 +31,12 @@ struct RunOptions {
 };
 
 uint64_t EpisodeSeed(uint64_t spec_seed, int world_index, int episode);
+
+// The checks RunExperiment makes before it runs anything (ranges, at least
+// one world and planner, every planner accepted by its factory), for callers
+// that plan many runs (sweeps) and want every error before the first runs.
+absl::Status CheckExperimentSpec(const proto::ExperimentSpec& spec,
+                                 const std::string& source);
 
 // Returns the first error that prevents the run (bad spec, unreadable map,
 // planner config rejected by its factory). Failures inside an episode are

@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <memory>
 #include <string>
 
 #include "absl/flags/flag.h"
@@ -16,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/process_setup.h"
 #include "experiments/experiment_runner.h"
+#include "experiments/git_revision.h"
 #include "proto/experiment_spec.pb.h"
 #include "proto/text_spec.h"
 
@@ -32,24 +32,6 @@ ABSL_FLAG(int, trajectories, 0,
 ABSL_FLAG(std::string, shard, "0/1", "I/N: run only episodes with index % N == I");
 
 namespace {
-
-std::string GitRevision() {
-  const char* ws = std::getenv("BUILD_WORKSPACE_DIRECTORY");
-  const std::string cmd = std::string("git -C '") + (ws ? ws : ".") +
-                          "' rev-parse HEAD 2>/dev/null; git -C '" +
-                          (ws ? ws : ".") +
-                          "' status --porcelain 2>/dev/null | head -1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  if (!pipe) return "unknown";
-  std::string out;
-  char buf[256];
-  while (fgets(buf, sizeof(buf), pipe.get())) out += buf;
-  const size_t nl = out.find('\n');
-  if (nl == std::string::npos) return "unknown";
-  std::string rev = out.substr(0, nl);
-  if (out.size() > nl + 1) rev += " (with uncommitted changes)";
-  return rev;
-}
 
 int Fail(const std::string& message) {
   std::fprintf(stderr, "error: %s\n", message.c_str());
@@ -86,7 +68,7 @@ int main(int argc, char** argv) {
   std::string out = absl::GetFlag(FLAGS_out);
   if (out.empty()) out = "results/" + spec.name();
   options.out_dir = aio::ResolveOutputPath(out);
-  options.revision = GitRevision();
+  options.revision = aio::GitRevision();
   if (absl::Status s = aio::RunExperiment(spec, options); !s.ok()) {
     return Fail(std::string(s.message()));
   }

@@ -22,8 +22,11 @@ cc_test(
     data = [
         "//data:arena_eval",
         "//experiments:specs",
+        "//experiments:sweeps",
     ],
     deps = [
+        "//experiments:sweep_runner",
+        "//experiments:sweep_spec_cc_proto",
         "//learning:planners",
         "//learning:trainer",
         "//learning/env:nav_env",

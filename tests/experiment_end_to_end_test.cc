@@ -116,6 +116,32 @@ TEST(ExperimentEndToEndTest, ResumeSkipsFinishedEpisodes) {
   }
 }
 
+TEST(ExperimentEndToEndTest, ResumeCutsATornLastLineAndRefusesAnUnreadableLog) {
+  RunOptions first;
+  first.out_dir = OutDir("torn");
+  first.quiet = true;
+  first.episodes = 1;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), first).ok());
+  const std::string partial = JoinPath(first.out_dir, "episodes.partial.csv");
+  auto text = ReadFileToString(partial);
+  ASSERT_TRUE(text.ok());
+  // Killed mid-row: half a line, no newline.
+  ASSERT_TRUE(WriteFileAtomic(partial, *text + "straight_line,eval_out").ok());
+  RunOptions rest = first;
+  rest.episodes = 3;
+  rest.resume = true;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), rest).ok());
+  EXPECT_EQ(ReadRows(first.out_dir).size(), 12u);
+  auto log = ReadEpisodesFile(partial);  // every appended row on its own line
+  ASSERT_TRUE(log.ok()) << log.status();
+  EXPECT_EQ(log->size(), 12u);
+
+  ASSERT_TRUE(WriteFileAtomic(partial, *text + "this,is,not,a,row\n").ok());
+  const absl::Status s = RunExperiment(SmallSpec(), rest);
+  EXPECT_THAT(std::string(s.message()), ::testing::HasSubstr("cannot resume"));
+  EXPECT_THAT(std::string(s.message()), ::testing::HasSubstr("episodes.partial.csv"));
+}
+
 TEST(ExperimentEndToEndTest, ShardsPartitionTheEpisodes) {
   std::vector<EpisodeRow> merged;
   for (int shard = 0; shard < 2; ++shard) {

@@ -9,6 +9,8 @@
 
 #include "gtest/gtest.h"
 #include "learning/env/nav_env.h"
+#include "experiments/sweep_runner.h"
+#include "experiments/sweep_spec.pb.h"
 #include "learning/trainer.h"
 #include "planning/local/local_planner_registry.h"
 #include "proto/experiment_spec.pb.h"
@@ -75,6 +77,22 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values("train_drl", "train_drl_finetune", "train_drl_protocol",
                     "train_drl_protocol_finetune", "train_rlca", "train_cadrl",
                     "train_aio", "train_aio_paper"));
+
+// Every shipped sweep resolves: its base loads, every axis path and value
+// applies, and every point's spec passes the runner's checks.
+class ShippedSweepTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedSweepTest, ResolvesEveryPoint) {
+  const std::string path = "experiments/sweeps/" + GetParam() + ".textproto";
+  experiments::SweepSpec spec;
+  const absl::Status read = ReadTextSpecFile(path, &spec);
+  ASSERT_TRUE(read.ok()) << read;
+  auto sweep = ResolveSweep(spec, path);
+  ASSERT_TRUE(sweep.ok()) << sweep.status();
+  EXPECT_GT(sweep->points.size(), 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sweeps, ShippedSweepTest, testing::Values("pedestrian_speed"));
 
 }  // namespace
 }  // namespace aio
