@@ -279,3 +279,45 @@ sh_test(
         "//data:arena_eval",
     ],
 )
+
+# Sends an experiment (sharded) or a sweep to a Slurm cluster:
+# bazel run //experiments:slurm -- --sweep=FILE --out=DIR
+cc_binary(
+    name = "slurm",
+    srcs = ["slurm_main.cc"],
+    data = [
+        ":run",
+        ":summarize",
+        ":sweep",
+    ],
+    deps = [
+        ":experiment_runner",
+        ":git_revision",
+        ":sweep_runner",
+        ":sweep_spec_cc_proto",
+        "//core:file_io",
+        "//core:process_setup",
+        "//core:status_macros",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:text_spec",
+        "//third_party:absl",
+        "//third_party:absl_flags",
+    ] + PLANNERS,
+)
+
+# A real single-node Slurm cluster (tools/slurm/local_cluster.sh): a 4-shard
+# experiment and a sweep through the launcher, merged, equal to the
+# single-machine runs. Needs root, slurm-wlm and munge (tools/setup.sh).
+sh_test(
+    name = "slurm_test",
+    srcs = ["test/slurm_test.sh"],
+    data = [
+        ":run",
+        ":slurm",
+        ":sweep",
+        "test/testdata/slurm_tiny.textproto",
+        "test/testdata/slurm_tiny_sweep.textproto",
+        "//tools/slurm:local_cluster.sh",
+    ],
+    tags = ["exclusive"],
+)

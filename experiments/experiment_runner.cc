@@ -276,9 +276,14 @@ absl::Status WriteResults(const RunOptions& options,
     return std::make_tuple(planner_order[a.planner], a.world_index, a.episode) <
            std::make_tuple(planner_order[b.planner], b.world_index, b.episode);
   });
-  const std::vector<SummaryRow> summary = SummarizeEpisodes(rows);
-  RETURN_IF_ERROR(WriteFileAtomic(JoinPath(options.out_dir, "episodes.csv"),
-                                  EpisodesToCsv(rows)));
+  // The summary is made from episodes.csv as written (values at its
+  // precision), so summarizing the file again -- or shards of the run merged
+  // by `summarize` -- gives the identical summary.csv.
+  const std::string episodes_csv = EpisodesToCsv(rows);
+  ASSIGN_OR_RETURN(const std::vector<EpisodeRow> written,
+                   ParseEpisodesCsv(episodes_csv, "episodes.csv"));
+  const std::vector<SummaryRow> summary = SummarizeEpisodes(written);
+  RETURN_IF_ERROR(WriteFileAtomic(JoinPath(options.out_dir, "episodes.csv"), episodes_csv));
   RETURN_IF_ERROR(WriteFileAtomic(JoinPath(options.out_dir, "summary.csv"),
                                   SummaryToCsv(summary)));
   auto reference = ReadFileToString(

@@ -232,7 +232,14 @@ std::vector<SummaryRow> SummarizeEpisodes(const std::vector<EpisodeRow>& rows) {
   }
   std::vector<SummaryRow> out;
   for (const Key& key : order) {
-    SummaryRow s = SummarizeCell(groups[key]);
+    // Episode order, not file order: shards merged in any order sum their
+    // floating-point means in the same order and give the identical summary.
+    std::vector<const EpisodeRow*>& cell = groups[key];
+    std::stable_sort(cell.begin(), cell.end(), [](const EpisodeRow* a, const EpisodeRow* b) {
+      return std::make_tuple(a->world_index, a->episode) <
+             std::make_tuple(b->world_index, b->episode);
+    });
+    SummaryRow s = SummarizeCell(cell);
     std::tie(s.planner, s.map, s.agents) = key;
     out.push_back(std::move(s));
   }

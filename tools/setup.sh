@@ -9,6 +9,7 @@ PACKAGES=(
   protobuf-compiler libeigen3-dev libgtest-dev libbenchmark-dev
   libtorch-dev libopenblas0-pthread libyaml-cpp-dev nlohmann-json3-dev
   libpng-dev libtbb-dev libstb-dev python3-matplotlib
+  slurm-wlm munge
 )
 
 missing=()

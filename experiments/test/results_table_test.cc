@@ -97,6 +97,24 @@ TEST(SummarizeTest, RatesAndMeansOverSuccessfulEpisodes) {
   EXPECT_EQ(s[1].path_length_m, 0.0);
 }
 
+TEST(SummarizeTest, ShardsMergedInAnyOrderGiveTheIdenticalSummary) {
+  // (0.1 + 0.2) + 0.3 != (0.3 + 0.2) + 0.1 in floating point: the summary
+  // must sum in episode order, not in the order the shards were merged.
+  std::vector<EpisodeRow> in_order;
+  const double lengths[] = {0.1, 0.2, 0.3};
+  for (int e = 0; e < 3; ++e) {
+    EpisodeRow r = Row("dwa", "success", 0, lengths[e], 0.1);
+    r.episode = e;
+    r.planner_usage = e == 0 ? "a:1" : "b:1";
+    in_order.push_back(r);
+  }
+  std::vector<EpisodeRow> shuffled = {in_order[2], in_order[1], in_order[0]};
+  const auto a = SummarizeEpisodes(in_order), b = SummarizeEpisodes(shuffled);
+  EXPECT_EQ(a[0].path_length_m, b[0].path_length_m);  // exactly
+  EXPECT_EQ(a[0].planner_usage, b[0].planner_usage);
+  EXPECT_EQ(SummaryToCsv(a), SummaryToCsv(b));
+}
+
 TEST(EpisodesCsvTest, RoundTripsThroughText) {
   std::vector<EpisodeRow> rows = {Row("dwa", "success", 0, 10.5, 0.1),
                                   Row("teb", "timeout", 3, 1.25, 0.7)};
