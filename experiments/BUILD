@@ -270,13 +270,21 @@ sh_test(
         "$(location :run)",
         "$(location :plot)",
         "experiments/test/testdata/plot_run.textproto",
+        "$(location :sweep)",
+        "experiments/test/testdata/slurm_tiny_sweep.textproto",
+        "learning/models/aio/teb_drl",
     ],
     data = [
         ":plot",
         ":plot.py",
         ":run",
+        ":sweep",
         "test/testdata/plot_run.textproto",
+        "test/testdata/slurm_tiny.textproto",
+        "test/testdata/slurm_tiny_sweep.textproto",
         "//data:arena_eval",
+        "//learning/models/aio:teb_drl/eval.csv",
+        "//learning/models/aio:teb_drl/metrics.csv",
     ],
 )
 

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Plots of an evaluation run (the folder //experiments:run wrote):
+"""Plots of a run, a sweep or a training, by what the folder holds:
 
-  bazel run //experiments:plot -- --run=results/aio
+  bazel run //experiments:plot -- --run=results/aio            # //experiments:run
+  bazel run //experiments:plot -- --run=results/pedestrian_speed  # //experiments:sweep
+  bazel run //experiments:plot -- --run=results/train_aio      # //learning:train
 
-writes PNG and PDF into RUN/plots/:
+writes PNG and PDF into DIR/plots/. An evaluation run (summary.csv):
   trajectories_<planner>.{png,pdf}  the recorded episodes (--trajectories=N)
       of every cell on its map, the path coloured by the planner that drove
       each step (the paper's figure), pedestrians' tracks in grey;
@@ -13,6 +15,15 @@ writes PNG and PDF into RUN/plots/:
       numbers dashed (the paper's quantitative figure);
   usage.{png,pdf}  pies of the planner-usage shares of every switching
       planner per cell (the paper's pie chart).
+A sweep (sweep.csv):
+  sweep_<axis>.{png,pdf}  success rate (95% interval), collisions per
+      episode and travel time over each axis, a line per planner (and per
+      value of the other axes; replicates averaged), a column per cell;
+  training sweeps: training_curves.{png,pdf} of every point, overlaid.
+A training run (metrics.csv, eval.csv):
+  training_curves.{png,pdf}  success and collision rate of the training
+      episodes (rolling mean) and of the deterministic evaluations, mean
+      return, curriculum stage and policy entropy over environment steps.
 """
 import argparse
 import csv
@@ -27,6 +38,7 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 COLOURS = {"teb": "#1f77b4", "drl": "#d62728", "mpc": "#2ca02c",
            "dwa": "#9467bd", "rlca": "#ff7f0e", "cadrl": "#8c564b",
@@ -258,21 +270,198 @@ def plot_usage(run, out_dir):
     save(fig, out_dir, "usage")
 
 
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return None
+
+
+def rolling(values, window):
+    out, acc = [], []
+    for v in values:
+        acc.append(v)
+        if len(acc) > window:
+            acc.pop(0)
+        out.append(sum(acc) / len(acc))
+    return out
+
+
+def training_series(folder):
+    """(metrics rows, eval rows) of a training folder, numbers as floats."""
+    def rows(name):
+        path = os.path.join(folder, name)
+        if not os.path.exists(path):
+            return []
+        return [{k: number(v) for k, v in r.items()} for r in read_csv(path)]
+    return rows("metrics.csv"), rows("eval.csv")
+
+
+def plot_training(runs, out_dir, title):
+    """Training curves of one run, or of several (a training sweep) overlaid.
+    runs: list of (label, folder)."""
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7.5), squeeze=False)
+    (ax_rate, ax_ret), (ax_stage, ax_ent) = axes
+    single = len(runs) == 1
+    for k, (label, folder) in enumerate(runs):
+        metrics, evals = training_series(folder)
+        if not metrics:
+            continue
+        c = FALLBACK[k % len(FALLBACK)] if not single else None
+        x = [r["env_steps"] for r in metrics]
+        window = max(1, len(metrics) // 40)
+        if single:
+            ax_rate.plot(x, rolling([r["success_rate"] for r in metrics], window),
+                         color="#2ca02c", lw=1, alpha=0.7, label="training episodes: success")
+            ax_rate.plot(x, rolling([r["collision_rate"] for r in metrics], window),
+                         color="#d62728", lw=1, alpha=0.7, label="training episodes: collision")
+        if evals:
+            ex = [r["env_steps"] for r in evals]
+            ax_rate.plot(ex, [r["success_rate"] for r in evals], marker="o", ms=3,
+                         color=c or "#006d2c", lw=1.6,
+                         label=f"{label}: evaluation success" if not single
+                         else "evaluation: success")
+            if single:
+                ax_rate.plot(ex, [r["collision_rate"] for r in evals], marker="o", ms=3,
+                             color="#a50f15", lw=1.6, label="evaluation: collision")
+        ax_ret.plot(x, rolling([r["mean_return"] for r in metrics], window),
+                    color=c or "#1f77b4", lw=1.2, label=label)
+        ax_stage.step(x, [r["stage"] for r in metrics], where="post",
+                      color=c or "#7f7f7f", label=label)
+        if metrics[0].get("entropy") is not None:
+            ax_ent.plot(x, [r["entropy"] for r in metrics], color=c or "#9467bd", lw=1,
+                        label=label)
+        if single:
+            last = metrics[-1]
+            title = (f"{title}: {int(last['env_steps']):,} environment steps, "
+                     f"{int(last['update'])} updates, {last['wall_s'] / 60:.1f} min")
+    ax_rate.set_ylim(-0.02, 1.02)
+    ax_rate.set_ylabel("rate per episode")
+    ax_ret.set_ylabel("mean return of training episodes (rolling)")
+    ax_stage.set_ylabel("curriculum stage")
+    ax_ent.set_ylabel("policy entropy")
+    for ax in (ax_rate, ax_ret, ax_stage, ax_ent):
+        ax.set_xlabel("environment steps (a switch: decisions)")
+        ax.grid(alpha=0.3)
+    ax_rate.legend(fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2,
+                   frameon=False)
+    ax_stage.yaxis.set_major_locator(MaxNLocator(integer=True))
+    if not single:
+        ax_ret.legend(fontsize=7)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    save(fig, out_dir, "training_curves")
+
+
+def sweep_columns(sweep_dir):
+    """The axis columns of a sweep folder (points.csv's header after 'point')."""
+    with open(os.path.join(sweep_dir, "points.csv"), newline="") as f:
+        return next(csv.reader(f))[1:]
+
+
+def plot_sweep(sweep_dir, out_dir):
+    rows = read_csv(os.path.join(sweep_dir, "sweep.csv"))
+    axes_cols = [c for c in sweep_columns(sweep_dir) if c != "replicate"]
+    if not rows:
+        return
+    if "planner" not in rows[0]:  # a training sweep: every point's curves
+        points = list(dict.fromkeys(r["point"] for r in rows))
+        plot_training([(p, os.path.join(sweep_dir, p)) for p in points], out_dir,
+                      f"training sweep {os.path.basename(sweep_dir.rstrip('/'))}")
+        return
+    # A cell is (map, agents); where the sweep itself changes the agent count
+    # of a map (an axis over obstacles), the map alone.
+    per_point = {}
+    for r in rows:
+        per_point.setdefault(r["map"], {}).setdefault(r["point"], set()).add(r["agents"])
+    varies = {m: len({frozenset(a) for a in pts.values()}) > 1 for m, pts in per_point.items()}
+    for r in rows:
+        r["cell_agents"] = "any" if varies[r["map"]] else r["agents"]
+    cells = list(dict.fromkeys((r["map"], r["cell_agents"]) for r in rows))
+    planners = list(dict.fromkeys(r["planner"] for r in rows))
+    metrics = (("success_rate", "success rate"),
+               ("collisions_per_episode", "collisions / episode"),
+               ("travel_time_s", "travel time of successful episodes (s)"))
+    for axis in axes_cols:
+        others = [c for c in axes_cols if c != axis]
+        values = list(dict.fromkeys(r[axis] for r in rows))
+        numeric = all(number(v) is not None for v in values)
+        xpos = {v: (number(v) if numeric else i) for i, v in enumerate(values)}
+        fig, grid = plt.subplots(len(metrics), len(cells),
+                                 figsize=(3.2 * len(cells) + 1.5, 2.8 * len(metrics)),
+                                 squeeze=False, sharex=True)
+        for j, (m, a) in enumerate(cells):
+            for i, (metric, label) in enumerate(metrics):
+                ax = grid[i][j]
+                for p in planners:
+                    groups = {}
+                    for r in rows:
+                        if r["planner"] != p or r["map"] != m or r["cell_agents"] != a:
+                            continue
+                        key = tuple(r[o] for o in others)
+                        groups.setdefault(key, {}).setdefault(r[axis], []).append(r)
+                    for key, by_value in groups.items():
+                        xs = sorted(by_value, key=lambda v: xpos[v])
+                        def mean(col, v):
+                            vals = [number(r[col]) for r in by_value[v]]
+                            vals = [x for x in vals if x is not None]
+                            return sum(vals) / len(vals) if vals else float("nan")
+                        y = [mean(metric, v) for v in xs]
+                        name = p + ("" if not others else
+                                    " (" + ", ".join(f"{o}={k}" for o, k in zip(others, key)) + ")")
+                        switch = p.startswith("aio")
+                        kw = dict(color=colour(p), marker="o" if switch else ".", ms=5,
+                                  lw=2.2 if switch else 1.0, label=name)
+                        if metric == "success_rate":
+                            lo = [y[n] - mean("success_rate_lo", v) for n, v in enumerate(xs)]
+                            hi = [mean("success_rate_hi", v) - y[n] for n, v in enumerate(xs)]
+                            ax.errorbar([xpos[v] for v in xs], y, yerr=[lo, hi], capsize=2, **kw)
+                        else:
+                            ax.plot([xpos[v] for v in xs], y, **kw)
+                if i == 0:
+                    ax.set_title(f"{m}, {a} agents" if a != "any" else m, fontsize=9)
+                if j == 0:
+                    ax.set_ylabel(label, fontsize=8)
+                if i == len(metrics) - 1:
+                    ax.set_xlabel(axis)
+                if metric == "success_rate":
+                    ax.set_ylim(-0.02, 1.02)
+                if not numeric:
+                    ax.set_xticks(range(len(values)))
+                    ax.set_xticklabels(values, rotation=30, fontsize=7)
+                ax.grid(alpha=0.3)
+        handles, labels = grid[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, fontsize=8, loc="center left", bbox_to_anchor=(1.0, 0.5))
+        fig.suptitle(f"sweep {os.path.basename(sweep_dir.rstrip('/'))} over {axis} "
+                     "(95% Wilson intervals on success)", fontsize=10)
+        fig.tight_layout(rect=(0, 0, 1, 0.97))
+        save(fig, out_dir, f"sweep_{re.sub(r'[^A-Za-z0-9_.-]', '_', axis)}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--run", required=True, help="results folder of a run")
+    parser.add_argument("--run", required=True,
+                        help="a run's, a sweep's or a training's results folder")
     args = parser.parse_args()
     run = workspace_path(args.run)
-    if not os.path.exists(os.path.join(run, "summary.csv")):
-        sys.exit(f"error: {run}/summary.csv not found (a finished run, or "
-                 "//experiments:summarize --out=DIR of a partial one)")
+    kinds = {"summary.csv": "run", "sweep.csv": "sweep", "metrics.csv": "training"}
+    kind = next((k for f, k in kinds.items() if os.path.exists(os.path.join(run, f))), None)
+    if kind is None:
+        sys.exit(f"error: {run}: no summary.csv (a finished run, or //experiments:summarize "
+                 "--out=DIR of a partial one), sweep.csv (a sweep) or metrics.csv (a training)")
     root = os.environ.get("BUILD_WORKSPACE_DIRECTORY", os.getcwd())
     out_dir = os.path.join(run, "plots")
     os.makedirs(out_dir, exist_ok=True)
-    print(f"plots -> {out_dir}")
-    plot_trajectories(run, root, out_dir)
-    plot_metrics(run, root, out_dir)
-    plot_usage(run, out_dir)
+    print(f"plots of the {kind} -> {out_dir}")
+    if kind == "run":
+        plot_trajectories(run, root, out_dir)
+        plot_metrics(run, root, out_dir)
+        plot_usage(run, out_dir)
+    elif kind == "sweep":
+        plot_sweep(run, out_dir)
+    else:
+        plot_training([(os.path.basename(run.rstrip("/")), run)], out_dir,
+                      f"training {os.path.basename(run.rstrip('/'))}")
 
 
 if __name__ == "__main__":

@@ -305,15 +305,30 @@ std::string FormatSweepTable(const ResolvedSweep& sweep, const std::string& swee
   }
   const int planner = col("planner"), map = col("map"), agents = col("agents"),
             success = col("success_rate"), coll = col("collisions_per_episode");
+  std::vector<std::vector<std::string>> data;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    auto f = SplitCsvLine(lines[i]);
+    if (static_cast<int>(f.size()) > std::max({planner, map, agents, success, coll}) &&
+        static_cast<int>(f.size()) >= first_data) {
+      data.push_back(std::move(f));
+    }
+  }
+  // A row is (planner, map, agents); where the sweep itself changes a map's
+  // agent count (an axis over obstacles), (planner, map).
+  std::map<std::string, std::map<std::string, std::set<std::string>>> agents_of;
+  for (const auto& f : data) agents_of[f[map]][f[0]].insert(f[agents]);
+  std::set<std::string> varies;
+  for (const auto& [m, by_point] : agents_of) {
+    for (const auto& [point, set] : by_point) {
+      if (set != by_point.begin()->second) varies.insert(m);
+    }
+  }
   std::vector<std::string> rows;
   std::map<std::string, std::map<std::string, std::string>> cells;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const auto f = SplitCsvLine(lines[i]);
-    if (static_cast<int>(f.size()) <= std::max({planner, map, agents, success, coll}) ||
-        static_cast<int>(f.size()) < first_data) {
-      continue;
-    }
-    const std::string row = absl::StrCat(f[planner], " ", f[map], " ", f[agents]);
+  for (const auto& f : data) {
+    const std::string row =
+        varies.count(f[map]) ? absl::StrCat(f[planner], " ", f[map])
+                             : absl::StrCat(f[planner], " ", f[map], " ", f[agents]);
     if (!cells.count(row)) rows.push_back(row);
     const std::string& label = label_of[f[0]];
     if (std::find(point_labels.begin(), point_labels.end(), label) == point_labels.end()) {

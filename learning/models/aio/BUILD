@@ -9,4 +9,8 @@ filegroup(
     srcs = ["teb_drl/switch_policy.pb"],
 )
 
-exports_files(glob(["*/train_spec.textproto"]))
+exports_files(glob([
+    "*/train_spec.textproto",
+    "*/metrics.csv",
+    "*/eval.csv",
+]))
