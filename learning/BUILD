@@ -8,6 +8,7 @@ proto_library(
     srcs = ["train_spec.proto"],
     deps = [
         "//learning/planners/rlca:rlca_config_proto",
+        "//planning/switch:planner_switch_config_proto",
         "//proto:experiment_spec_proto",
     ],
 )

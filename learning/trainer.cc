@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -79,6 +82,9 @@ class TrainRun {
   absl::Status Setup();
   absl::Status Resume();
   absl::Status CollectRollout();
+  absl::Status Imitation();
+  absl::Status LoadPairs();
+  absl::Status SavePairs() const;
   absl::Status Checkpoint();
   absl::StatusOr<EvalResult> Evaluate();
   void WriteMetrics(const UpdateStats& st);
@@ -102,7 +108,13 @@ class TrainRun {
   // (summed over environments: CPU-seconds across the worker threads).
   double act_s_ = 0, env_s_ = 0, planner_cpu_s_ = 0;
   int64_t steps_at_start_ = 0;
+  // Imitation: the (raw observation, teacher label) pairs gathered so far.
+  std::vector<float> pair_obs_;
+  std::vector<int> pair_labels_;
+  std::ofstream imitation_csv_;
 };
+
+constexpr char kPairsMagic[8] = {'A', 'I', 'O', 'P', 'A', 'I', 'R', '1'};
 
 absl::Status TrainRun::Setup() {
   RETURN_IF_ERROR(MakeDirs(opt_.out_dir));
@@ -125,7 +137,8 @@ absl::Status TrainRun::Setup() {
     vec_->set_episode_counters(std::vector<int64_t>(vec_->num_envs(), 0));
   }
   RETURN_IF_ERROR(vec_->ResetAll(curriculum_.stage()));
-  const bool fresh = !opt_.resume || state_.updates() == 0;
+  const bool fresh =
+      !opt_.resume || (state_.updates() == 0 && state_.imitation_rounds() == 0);
   const auto mode = fresh ? std::ios::trunc : std::ios::app;
   metrics_.open(JoinPath(opt_.out_dir, "metrics.csv"), std::ios::out | mode);
   eval_csv_.open(JoinPath(opt_.out_dir, "eval.csv"), std::ios::out | mode);
@@ -224,6 +237,134 @@ absl::Status TrainRun::CollectRollout() {
   }
   state_.set_env_steps(state_.env_steps() +
                        static_cast<int64_t>(rollout_.num_steps) * n);
+  return absl::OkStatus();
+}
+
+// The pairs file: magic, pair count and observation size (int64, int32),
+// the observations (float32, row-major), the labels (int32).
+absl::Status TrainRun::SavePairs() const {
+  const int64_t n = static_cast<int64_t>(pair_labels_.size());
+  const int32_t d = vec_->observation_size();
+  std::string bytes(kPairsMagic, sizeof(kPairsMagic));
+  bytes.append(reinterpret_cast<const char*>(&n), sizeof(n));
+  bytes.append(reinterpret_cast<const char*>(&d), sizeof(d));
+  bytes.append(reinterpret_cast<const char*>(pair_obs_.data()), pair_obs_.size() * sizeof(float));
+  bytes.append(reinterpret_cast<const char*>(pair_labels_.data()), n * sizeof(int32_t));
+  return WriteFileAtomic(JoinPath(opt_.out_dir, "imitation_pairs.bin"), bytes);
+}
+
+absl::Status TrainRun::LoadPairs() {
+  const std::string path = JoinPath(opt_.out_dir, "imitation_pairs.bin");
+  ASSIGN_OR_RETURN(const std::string bytes, ReadFileToString(path));
+  const size_t head = sizeof(kPairsMagic) + sizeof(int64_t) + sizeof(int32_t);
+  int64_t n = 0;
+  int32_t d = 0;
+  if (bytes.size() >= head) {
+    std::memcpy(&n, bytes.data() + sizeof(kPairsMagic), sizeof(n));
+    std::memcpy(&d, bytes.data() + sizeof(kPairsMagic) + sizeof(n), sizeof(d));
+  }
+  if (bytes.size() < head || bytes.compare(0, sizeof(kPairsMagic), kPairsMagic, sizeof(kPairsMagic)) != 0 ||
+      n < 0 || d != vec_->observation_size() ||
+      bytes.size() != head + static_cast<size_t>(n) * (d * sizeof(float) + sizeof(int32_t))) {
+    return absl::DataLossError(absl::StrCat(
+        path, ": not a pairs file of this run (observation size ", d, " vs ",
+        vec_->observation_size(), ", ", bytes.size(), " bytes)"));
+  }
+  pair_obs_.resize(static_cast<size_t>(n) * d);
+  pair_labels_.resize(n);
+  std::memcpy(pair_obs_.data(), bytes.data() + head, pair_obs_.size() * sizeof(float));
+  std::memcpy(pair_labels_.data(), bytes.data() + head + pair_obs_.size() * sizeof(float),
+              n * sizeof(int32_t));
+  return absl::OkStatus();
+}
+
+// DAgger rounds (ImitationSpec): gather teacher-labelled decisions with the
+// teacher driving a beta share of them, then clone the aggregate. One row
+// per round in imitation.csv, a checkpoint and an evaluation after each.
+absl::Status TrainRun::Imitation() {
+  const learning::ImitationSpec& im = spec_.imitation();
+  if (im.rounds() <= state_.imitation_rounds()) return absl::OkStatus();
+  const bool fresh_csv = state_.imitation_rounds() == 0;
+  imitation_csv_.open(JoinPath(opt_.out_dir, "imitation.csv"),
+                      std::ios::out | (fresh_csv ? std::ios::trunc : std::ios::app));
+  if (fresh_csv) {
+    imitation_csv_ << "round,beta,env_steps,decisions,labelled,pairs,agreement,"
+                      "episodes,success_rate,collision_rate,stage,bc_loss,"
+                      "bc_accuracy,wall_s\n";
+  } else {
+    RETURN_IF_ERROR(LoadPairs());
+  }
+  const int n = vec_->num_envs(), d = vec_->observation_size();
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  std::vector<EnvStepInfo> infos;
+  for (int r = state_.imitation_rounds(); r < im.rounds(); ++r) {
+    const double beta = im.beta_initial() * std::pow(im.beta_decay(), r);
+    int64_t decisions = 0, labelled = 0, agree = 0;
+    int episodes = 0, successes = 0, collisions = 0;
+    while (decisions < im.decisions_per_round()) {
+      const std::vector<float> raw = vec_->observations();
+      agent_->Act(raw, n, /*deterministic=*/true, /*update_normalizer=*/true, &act_);
+      for (int e = 0; e < n; ++e) {
+        vec_->env(e).SetImitation(true, coin(agent_->rng()) < beta);
+      }
+      RETURN_IF_ERROR(vec_->Step(act_.actions, curriculum_.stage(), &infos));
+      for (int e = 0; e < n; ++e) {
+        const int label = infos[e].teacher_label;
+        if (label >= 0) {
+          pair_obs_.insert(pair_obs_.end(), raw.begin() + static_cast<size_t>(e) * d,
+                           raw.begin() + static_cast<size_t>(e + 1) * d);
+          pair_labels_.push_back(label);
+          ++labelled;
+          agree += static_cast<int>(act_.actions[e]) == label;
+        }
+        if (!infos[e].done) continue;
+        ++episodes;
+        successes += infos[e].outcome == EpisodeOutcome::kSuccess;
+        collisions += infos[e].outcome == EpisodeOutcome::kCollision;
+        window_.Add(infos[e]);
+        state_.set_episodes(state_.episodes() + 1);
+        if (curriculum_.Record(infos[e].outcome == EpisodeOutcome::kSuccess) != 0) {
+          std::fprintf(stderr, "\n[imitation] curriculum stage -> %d\n", curriculum_.stage());
+        }
+      }
+      decisions += n;
+      if (!opt_.quiet) {
+        std::fprintf(stderr, "%s[imitation] round %d/%d beta %.2f | %lld/%d decisions | %zu pairs   ",
+                     isatty(2) ? "\r" : "", r + 1, im.rounds(), beta,
+                     static_cast<long long>(decisions), im.decisions_per_round(),
+                     pair_labels_.size());
+      }
+    }
+    state_.set_env_steps(state_.env_steps() + decisions);
+    const int64_t extra = static_cast<int64_t>(pair_labels_.size()) - im.max_pairs();
+    if (extra > 0) {  // the oldest go
+      pair_labels_.erase(pair_labels_.begin(), pair_labels_.begin() + extra);
+      pair_obs_.erase(pair_obs_.begin(), pair_obs_.begin() + extra * d);
+    }
+    const ImitationStats st = agent_->Imitate(pair_obs_, pair_labels_, im.epochs(),
+                                              im.minibatch_size(), im.learning_rate());
+    state_.set_imitation_rounds(r + 1);
+    const double wall = wall_offset_ + Now() - start_time_;
+    imitation_csv_ << absl::StrFormat(
+        "%d,%.4f,%d,%d,%d,%d,%.4f,%d,%.4f,%.4f,%d,%.5f,%.4f,%.1f\n", r + 1, beta,
+        state_.env_steps(), decisions, labelled, pair_labels_.size(),
+        labelled > 0 ? static_cast<double>(agree) / labelled : 0.0, episodes,
+        episodes > 0 ? static_cast<double>(successes) / episodes : 0.0,
+        episodes > 0 ? static_cast<double>(collisions) / episodes : 0.0, curriculum_.stage(),
+        st.loss, st.accuracy, wall);
+    imitation_csv_.flush();
+    if (!opt_.quiet) {
+      std::fprintf(stderr,
+                   "\n[imitation] round %d: agent agreed with the teacher on %.2f of its "
+                   "decisions; cloned %zu pairs: loss %.3f, accuracy %.2f\n",
+                   r + 1, labelled > 0 ? static_cast<double>(agree) / labelled : 0.0,
+                   pair_labels_.size(), st.loss, st.accuracy);
+    }
+    RETURN_IF_ERROR(SavePairs());
+    RETURN_IF_ERROR(Checkpoint());
+    if (spec_.eval_every_updates() > 0) RETURN_IF_ERROR(Evaluate().status());
+  }
+  for (int e = 0; e < n; ++e) vec_->env(e).SetImitation(false, false);
   return absl::OkStatus();
 }
 
@@ -358,6 +499,7 @@ void TrainRun::Progress(bool final_line) {
 absl::Status TrainRun::Run() {
   RETURN_IF_ERROR(Setup());
   start_time_ = Now();
+  RETURN_IF_ERROR(Imitation());
   steps_at_start_ = state_.env_steps();
   int this_run = 0;
   while (state_.env_steps() < spec_.total_env_steps() &&

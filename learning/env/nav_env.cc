@@ -88,6 +88,29 @@ absl::Status ValidateEnvSpec(const learning::TrainSpec& spec) {
   if (spec.action().kind() == learning::ActionSpec::KIND_UNSPECIFIED) {
     return absl::InvalidArgumentError("action.kind must be set");
   }
+  const learning::ImitationSpec& im = spec.imitation();
+  if (im.rounds() < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("imitation.rounds = ", im.rounds(), ": must be >= 0"));
+  }
+  if (im.rounds() > 0) {
+    if (spec.action().kind() != learning::ActionSpec::DISCRETE_PLANNER) {
+      return absl::InvalidArgumentError(
+          "imitation.rounds > 0: a teacher switch needs action.kind DISCRETE_PLANNER");
+    }
+    if (im.decisions_per_round() < 1 || im.epochs() < 1 || im.minibatch_size() < 1 ||
+        im.max_pairs() < 1 || !(im.learning_rate() > 0)) {
+      return absl::InvalidArgumentError(
+          "imitation: decisions_per_round, epochs, minibatch_size, max_pairs must be "
+          ">= 1 and learning_rate > 0");
+    }
+    if (!(im.beta_initial() >= 0 && im.beta_initial() <= 1 && im.beta_decay() >= 0 &&
+          im.beta_decay() <= 1)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "imitation.beta_initial = ", im.beta_initial(), ", beta_decay = ",
+          im.beta_decay(), ": both must be in [0, 1]"));
+    }
+  }
   if (spec.action().has_safety()) {
     RETURN_IF_ERROR(
         ValidateRlcaSafety(spec.action().safety(), "action.safety"));
@@ -143,7 +166,20 @@ absl::Status NavEnv::Init() {
     for (const auto& c : aio.aio().candidates()) {
       names.push_back(LocalPlannerLabel(c));
     }
-    auto commanded = std::make_unique<CommandedSwitch>(names);
+    std::unique_ptr<PlannerSwitch> teacher;
+    if (spec_.imitation().rounds() > 0) {
+      planning::PlannerSwitchConfig tc = spec_.imitation().teacher();
+      if (tc.kind_case() == planning::PlannerSwitchConfig::KIND_NOT_SET) {
+        tc.mutable_oracle();
+      }
+      absl::StatusOr<std::unique_ptr<PlannerSwitch>> t = CreatePlannerSwitch(tc, names);
+      if (!t.ok()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("imitation.teacher: ", t.status().message()));
+      }
+      teacher = *std::move(t);
+    }
+    auto commanded = std::make_unique<CommandedSwitch>(names, std::move(teacher));
     commanded_ = commanded.get();
     ASSIGN_OR_RETURN(switching_, SwitchingPlanner::CreateWithSwitch(
                                      aio, robot_, std::move(commanded)));
@@ -262,8 +298,15 @@ ControlStep NavEnv::ControlOnce(const float* action) {
   return *std::move(step);
 }
 
+void NavEnv::SetImitation(bool label, bool follow_teacher) {
+  if (commanded_ == nullptr) return;
+  commanded_->set_labelling(label);
+  commanded_->set_follow_teacher(follow_teacher);
+}
+
 EnvStepInfo NavEnv::Step(const float* action) {
   EnvStepInfo info;
+  if (commanded_ != nullptr) commanded_->clear_label();
   const double planner_ms_before = planner_ms_;
   for (int k = 0; k < spec_.action().control_steps_per_decision(); ++k) {
     const NavigationFrame& frame = loop_->Perceive();
@@ -289,6 +332,7 @@ EnvStepInfo NavEnv::Step(const float* action) {
     }
   }
   ++decisions_;
+  if (commanded_ != nullptr) info.teacher_label = commanded_->last_label();
   episode_return_ += info.reward;
   info.step_planner_ms = planner_ms_ - planner_ms_before;
   if (info.done) {

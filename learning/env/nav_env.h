@@ -66,6 +66,9 @@ struct EnvStepInfo {
   // The same for this step only (every step, done or not).
   double step_planner_ms = 0.0;
   int planner_calls = 0;
+  // DISCRETE_PLANNER with a teacher, while labelling: the teacher's choice
+  // at this step's decision (-1: not asked, or it failed).
+  int teacher_label = -1;
 };
 
 // Validates the fields NavEnv reads (TrainSpec level, not the world).
@@ -106,6 +109,10 @@ class NavEnv {
   const WorldMap& map() const { return *map_; }
   // DISCRETE_PLANNER: the candidates' labels (action index order); empty
   // otherwise.
+  // DISCRETE_PLANNER with spec.imitation.rounds > 0: whether the teacher
+  // labels each decision, and whether its choice drives instead of the
+  // action's.
+  void SetImitation(bool label, bool follow_teacher);
   std::vector<std::string> candidate_names() const {
     return commanded_ != nullptr ? commanded_->candidates()
                                  : std::vector<std::string>();

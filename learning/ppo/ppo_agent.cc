@@ -311,6 +311,50 @@ UpdateStats PpoAgent::Update(const Rollout& r,
   return st;
 }
 
+ImitationStats PpoAgent::Imitate(const std::vector<float>& raw,
+                                 const std::vector<int>& labels, int epochs,
+                                 int minibatch_size, double learning_rate) {
+  Impl& m = *impl_;
+  ImitationStats st;
+  const int64_t total = static_cast<int64_t>(labels.size());
+  if (total == 0) return st;
+  std::vector<float> norm(static_cast<size_t>(total) * m.obs_size);
+  for (int64_t b = 0; b < total; ++b) {
+    m.normalizer.Normalize(raw.data() + b * m.obs_size, norm.data() + b * m.obs_size);
+  }
+  std::vector<float> act(labels.begin(), labels.end());
+  const torch::Tensor obs = torch::from_blob(norm.data(), {total, m.obs_size}, torch::kFloat);
+  const torch::Tensor target = torch::from_blob(act.data(), {total}, torch::kFloat);
+  torch::set_num_threads(m.update_threads);
+  torch::optim::Adam adam(m.net->parameters(),
+                          torch::optim::AdamOptions(learning_rate).eps(m.ppo.adam_epsilon()));
+  const int64_t mb = std::min<int64_t>(std::max(1, minibatch_size), total);
+  std::vector<int64_t> perm(total);
+  for (int epoch = 0; epoch < epochs; ++epoch) {
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), m.rng);
+    double sum = 0.0;
+    int steps = 0;
+    for (int64_t start = 0; start + mb <= total; start += mb) {
+      const torch::Tensor idx = torch::from_blob(perm.data() + start, {mb}, torch::kLong);
+      const PolicyOutput po = m.net->forward(obs.index_select(0, idx));
+      const torch::Tensor loss =
+          -ActionLogProb(m.action, po, m.net->log_std, target.index_select(0, idx)).mean();
+      adam.zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(m.net->parameters(), m.ppo.max_grad_norm());
+      adam.step();
+      sum += loss.item<double>();
+      ++steps;
+    }
+    st.loss = sum / std::max(1, steps);
+  }
+  torch::InferenceMode guard;
+  const torch::Tensor predicted = m.net->forward(obs).head.argmax(1).to(torch::kFloat);
+  st.accuracy = predicted.eq(target).to(torch::kFloat).mean().item<double>();
+  return st;
+}
+
 absl::Status PpoAgent::SaveCheckpoint(
     const std::string& path, const learning::TrainerState& state) const {
   const Impl& m = *impl_;

@@ -64,6 +64,12 @@ struct UpdateStats {
   double grad_norm = 0.0;  // before clipping, mean over minibatches
 };
 
+// Behaviour cloning of a categorical policy (Imitate).
+struct ImitationStats {
+  double loss = 0.0;        // mean cross-entropy over the last epoch
+  double accuracy = 0.0;    // argmax == label on the data, after training
+};
+
 class PpoAgent {
  public:
   static absl::StatusOr<std::unique_ptr<PpoAgent>> Create(
@@ -88,6 +94,17 @@ class PpoAgent {
 
   UpdateStats Update(const Rollout& rollout,
                      const std::vector<float>& last_values);
+
+  // Supervised learning from a teacher (DAgger, behaviour cloning): `epochs`
+  // passes of shuffled minibatches of the cross-entropy between the policy
+  // and the labels (a categorical action per observation) over `raw`
+  // observations normalized with the current statistics (not updated), with
+  // an Adam of its own at `learning_rate`, the PPO spec's gradient clip.
+  // Only the policy path learns; the value head is left to PPO. Requires a
+  // categorical action space (the trainer checks) and labels in range.
+  ImitationStats Imitate(const std::vector<float>& raw,
+                         const std::vector<int>& labels, int epochs,
+                         int minibatch_size, double learning_rate);
 
   absl::Status SaveCheckpoint(const std::string& path,
                               const learning::TrainerState& state) const;

@@ -244,5 +244,49 @@ TEST_F(LearnedSwitchTest, RefusesAModelForOtherCandidatesOrAPlannerModel) {
   EXPECT_TRUE(ok.ok()) << ok.status();
 }
 
+// DAgger from the oracle (ImitationSpec): the oracle rolls both candidates
+// out and labels "sighted" where "blind" would hit a wall; after cloning its
+// labels the policy prefers "sighted", and a run stopped after one round
+// resumes with its pairs for the second.
+TEST(LearnedSwitchImitationTest, CloningTheOracleLearnsTheCandidateThatDoesNotCollide) {
+  learning::TrainSpec spec = Spec();
+  learning::ImitationSpec* im = spec.mutable_imitation();
+  im->set_rounds(1);
+  im->set_decisions_per_round(256);
+  im->set_epochs(20);
+  im->set_minibatch_size(64);
+  spec.set_total_env_steps(256);  // the round's decisions: no PPO after
+  const auto obs = FirstObservations(24);
+  TrainOptions opt;
+  opt.out_dir = Dir("imitation");
+  opt.quiet = true;
+  absl::Status s = Train(spec, opt);
+  ASSERT_TRUE(s.ok()) << s;
+  std::filesystem::copy_file(opt.out_dir + "/policy.pb", opt.out_dir + "/round1.pb");
+  im->set_rounds(2);
+  spec.set_total_env_steps(512);
+  opt.resume = true;
+  s = Train(spec, opt);
+  ASSERT_TRUE(s.ok()) << s;
+
+  auto csv = ReadFileToString(opt.out_dir + "/imitation.csv");
+  ASSERT_TRUE(csv.ok());
+  std::vector<std::string> rows;
+  for (size_t a = 0, b; (b = csv->find('\n', a)) != std::string::npos; a = b + 1) {
+    rows.push_back(csv->substr(a, b - a));
+  }
+  ASSERT_EQ(rows.size(), 3u) << *csv;  // header + 2 rounds
+  EXPECT_EQ(rows[1].rfind("1,1.0000,256,256,256,256,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[2].rfind("2,0.5000,512,256,256,512,", 0), 0u) << rows[2];
+  std::cout << *csv;
+  const double after = MeanSightedProbability(opt.out_dir + "/policy.pb", obs);
+  EXPECT_GT(after, 0.8) << after;
+  absl::StatusOr<learning::CheckpointHeader> h =
+      ReadCheckpointHeader(opt.out_dir + "/checkpoints/ckpt_00000000.ckpt");
+  ASSERT_TRUE(h.ok()) << h.status();
+  EXPECT_EQ(h->trainer().imitation_rounds(), 2);
+  EXPECT_EQ(h->trainer().updates(), 0);
+}
+
 }  // namespace
 }  // namespace aio
