@@ -151,6 +151,7 @@ filegroup(
 # Sweeps: bazel run //experiments:sweep -- --sweep=FILE --out=DIR
 cc_binary(
     name = "sweep",
+    visibility = ["//tests:__subpackages__"],
     srcs = ["sweep_main.cc"],
     data = [
         "//data:arena_eval",
@@ -169,6 +170,7 @@ cc_binary(
 
 cc_binary(
     name = "run",
+    visibility = ["//tests:__subpackages__"],
     srcs = ["run_main.cc"],
     data = [
         "//data:arena_eval",

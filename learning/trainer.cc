@@ -13,6 +13,7 @@
 #include <memory>
 #include <random>
 
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "core/file_io.h"
@@ -69,6 +70,30 @@ std::string Duration(double s) {
   const int t = static_cast<int>(s);
   return t >= 3600 ? absl::StrFormat("%dh%02dm", t / 3600, t / 60 % 60)
                    : absl::StrFormat("%dm%02ds", t / 60, t % 60);
+}
+
+// Rewrites a CSV log keeping its header and the rows whose first column (an
+// update or round number) is <= `last`; a missing file is fine.
+absl::Status KeepRowsUpTo(const std::string& path, int64_t last) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return absl::OkStatus();
+  ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
+  std::string kept;
+  size_t start = 0;
+  bool header = true;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a torn last line goes too
+    const std::string line = text.substr(start, end - start + 1);
+    int64_t first = 0;
+    if (header || (absl::SimpleAtoi(line.substr(0, line.find(',')), &first) && first <= last)) {
+      kept += line;
+    }
+    header = false;
+    start = end + 1;
+  }
+  if (kept.size() == text.size()) return absl::OkStatus();
+  return WriteFileAtomic(path, kept);
 }
 
 class TrainRun {
@@ -139,6 +164,14 @@ absl::Status TrainRun::Setup() {
   RETURN_IF_ERROR(vec_->ResetAll(curriculum_.stage()));
   const bool fresh =
       !opt_.resume || (state_.updates() == 0 && state_.imitation_rounds() == 0);
+  if (!fresh) {
+    // Rows written after the checkpoint resumed from are redone: drop them,
+    // so that every update (and round) appears once.
+    RETURN_IF_ERROR(KeepRowsUpTo(JoinPath(opt_.out_dir, "metrics.csv"), state_.updates()));
+    RETURN_IF_ERROR(KeepRowsUpTo(JoinPath(opt_.out_dir, "eval.csv"), state_.updates()));
+    RETURN_IF_ERROR(
+        KeepRowsUpTo(JoinPath(opt_.out_dir, "imitation.csv"), state_.imitation_rounds()));
+  }
   const auto mode = fresh ? std::ios::trunc : std::ios::app;
   metrics_.open(JoinPath(opt_.out_dir, "metrics.csv"), std::ios::out | mode);
   eval_csv_.open(JoinPath(opt_.out_dir, "eval.csv"), std::ios::out | mode);

@@ -62,3 +62,24 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# An evaluation and a sweep SIGKILLed at random points (and once mid-row)
+# and resumed give the identical results as an uninterrupted run.
+sh_test(
+    name = "kill_and_resume_test",
+    size = "medium",
+    srcs = ["kill_and_resume_test.sh"],
+    args = [
+        "$(location //experiments:run)",
+        "$(location //experiments:sweep)",
+        "tests/testdata/kill_resume.textproto",
+        "tests/testdata/kill_resume_sweep.textproto",
+    ],
+    data = [
+        "testdata/kill_resume.textproto",
+        "testdata/kill_resume_sweep.textproto",
+        "//experiments:run",
+        "//experiments:sweep",
+    ],
+    tags = ["exclusive"],
+)

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/file_io.h"
 #include "gtest/gtest.h"
@@ -50,6 +51,37 @@ int CountLines(const std::string& path) {
   int n = 0;
   for (std::string line; std::getline(in, line);) ++n;
   return n;
+}
+
+// The first column (update) of every data row of a CSV log.
+std::vector<int> FirstColumn(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<int> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) out.push_back(std::stoi(line.substr(0, line.find(','))));
+  return out;
+}
+
+TEST(TrainerTest, ResumeDropsTheRowsOfUpdatesItRedoes) {
+  learning::TrainSpec spec;
+  ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());
+  const std::string out = std::string(std::getenv("TEST_TMPDIR")) + "/redo";
+  TrainOptions opt;
+  opt.out_dir = out;
+  opt.max_updates = 3;
+  opt.quiet = true;
+  ASSERT_TRUE(Train(spec, opt).ok());
+  // Killed after writing update 4's row (and half of 5's) but before its
+  // checkpoint: the resumed run redoes update 4.
+  {
+    std::ofstream m(out + "/metrics.csv", std::ios::app);
+    m << "4,512,9,1.0,100,0.1\n5,64";
+  }
+  opt.resume = true;
+  opt.max_updates = 2;
+  ASSERT_TRUE(Train(spec, opt).ok());
+  EXPECT_EQ(FirstColumn(out + "/metrics.csv"), (std::vector<int>{1, 2, 3, 4, 5}));
 }
 
 TEST(TrainerTest, TrainsCheckpointsAndResumes) {

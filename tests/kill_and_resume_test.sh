@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Kill-and-resume: an evaluation and a sweep killed with SIGKILL at several
+# points (seeded delays) and resumed give the identical episodes.csv and
+# sweep.csv as an uninterrupted run, timing columns aside -- also when the
+# kill lands mid-row (emulated by cutting the partial log at a random byte).
+set -euo pipefail
+run="$1"; sweep="$2"; spec="$3"; sweep_spec="$4"
+work="$TEST_TMPDIR"
+RANDOM=2026  # the delays and cut points are the same every run
+
+# Columns measured in wall-clock time differ between any two runs.
+without_timing() {
+  /usr/bin/python3 - "$1" <<'PY'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+keep = [i for i, c in enumerate(rows[0]) if "_ms" not in c]
+for r in sorted(rows[1:]):
+    print(",".join(r[i] for i in keep))
+PY
+}
+
+# Runs "$@" in the background and SIGKILLs it after $1 seconds (if still
+# running); returns once it is gone.
+kill_after() {
+  local delay=$1; shift
+  "$@" > /dev/null 2>&1 &
+  local pid=$!
+  sleep "$delay"
+  kill -KILL "$pid" 2> /dev/null || true
+  wait "$pid" 2> /dev/null || true
+}
+
+"$run" --spec="$spec" --out="$work/whole" --threads=2 > /dev/null 2>&1
+rows=$(($(wc -l < "$work/whole/episodes.csv") - 1))
+echo "uninterrupted: $rows episodes"
+
+for attempt in 1 2 3; do
+  out="$work/killed_$attempt"
+  # Kill it three times at random points, cut the log mid-row once, resume.
+  for k in 1 2 3; do
+    delay=$(awk -v r=$RANDOM 'BEGIN { printf "%.2f", 0.3 + 2.5 * r / 32767 }')
+    flag=""; [ -d "$out" ] && flag="--resume"
+    kill_after "$delay" "$run" --spec="$spec" --out="$out" --threads=2 $flag
+  done
+  partial="$out/episodes.partial.csv"
+  if [ -s "$partial" ]; then
+    size=$(stat -c %s "$partial")
+    cut=$((size - 1 - RANDOM % 40))
+    [ "$cut" -gt 0 ] && truncate -s "$cut" "$partial"
+  fi
+  done_before=$(($(wc -l < "$partial") - 1))
+  "$run" --spec="$spec" --out="$out" --threads=2 --resume > /dev/null 2>&1
+  diff <(without_timing "$work/whole/episodes.csv") <(without_timing "$out/episodes.csv")
+  echo "attempt $attempt: killed 3 times, cut mid-row, $done_before rows kept, resumed: identical"
+done
+
+"$sweep" --sweep="$sweep_spec" --out="$work/sweep_whole" --threads=2 > /dev/null 2>&1
+for k in 1 2 3 4; do
+  delay=$(awk -v r=$RANDOM 'BEGIN { printf "%.2f", 0.5 + 4 * r / 32767 }')
+  kill_after "$delay" "$sweep" --sweep="$sweep_spec" --out="$work/sweep_killed" --threads=2
+done
+"$sweep" --sweep="$sweep_spec" --out="$work/sweep_killed" --threads=2 > /dev/null 2>&1
+diff <(without_timing "$work/sweep_whole/sweep.csv") <(without_timing "$work/sweep_killed/sweep.csv")
+echo "sweep: killed 4 times, resumed: identical sweep.csv"
