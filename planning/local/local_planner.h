@@ -84,7 +84,9 @@ class LocalPlanner {
   virtual ~LocalPlanner() = default;
 
   // Validates `input`, runs DoPlan and fills `solve_ms`. InvalidArgument
-  // when a pointer is null or a pose is not finite.
+  // when a pointer is null or a pose or velocity is not finite. Scan
+  // ranges that are NaN, infinite or negative reach DoPlan as range_max
+  // ("no return"), so DoPlan may assume finite ranges in [0, range_max].
   absl::StatusOr<LocalPlanResult> Plan(const LocalPlanInput& input);
 
   // Drops warm starts and internal state (new episode).

@@ -5,9 +5,14 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
+#include <tuple>
+#include <limits>
 
 #include "absl/strings/str_cat.h"
 #include "core/robot_model.h"
+#include "perception/costmap.h"
+#include "perception/static_scan_renderer.h"
 #include "planning/local/local_planner_registry.h"
 
 namespace aio {
@@ -238,4 +243,90 @@ TEST_P(LocalPlannerConformanceTest, AvoidsAnObstacleSeenOnlyInTheScan) {
 }
 
 }  // namespace
+TEST_P(LocalPlannerConformanceTest, SurvivesBadInput) {
+  AIO_SKIP_UNLESS(kBadInput);
+  auto planner = Build(GetParam());
+  if (planner == nullptr) return;
+  const RobotModel& robot = planner->robot();
+  const OccupancyGrid room = Room(10.0, 10.0);
+  const perception::PerceptionConfig perception;
+  auto costmap = Costmap::Create(room, perception);
+  ASSERT_TRUE(costmap.ok()) << costmap.status();
+  auto renderer = StaticScanRenderer::Create(
+      room, BeamLayout::FromSpan(360, 0.0, 2 * M_PI, 3.5), perception);
+  ASSERT_TRUE(renderer.ok()) << renderer.status();
+  const Pose2 start{2.0, 2.0, 0.3};
+  const Pose2 goal{7.0, 7.0, 0.0};
+  const Path2 path = StraightPath(start, goal);
+  Scan good;
+  renderer->Render(start, &good);
+  const std::vector<DynamicObstacle> none;
+  auto base = [&](const Scan* scan, const Path2* p) {
+    LocalPlanInput in;
+    in.pose = start;
+    in.velocity = Twist{0.1, 0.0};
+    in.scan = scan;
+    in.costmap = &*costmap;
+    in.global_path = p;
+    in.subgoal = p->empty() ? goal : p->size() > 20 ? (*p)[20] : p->back();
+    in.goal = goal;
+    in.obstacles = &none;
+    return in;
+  };
+  const float nan = std::nanf(""), inf = std::numeric_limits<float>::infinity();
+  Scan nans = good, infs = good, negative = good, empty;
+  for (int i = 0; i < nans.size(); i += 3) nans.ranges[i] = nan;
+  for (float& r : infs.ranges) r = inf;
+  for (int i = 0; i < negative.size(); i += 2) negative.ranges[i] = i % 4 ? -1.0f : -inf;
+  empty.range_max_m = 3.5;
+  const Path2 no_path, one_point = {goal};
+  struct Case {
+    const char* what;
+    LocalPlanInput input;
+    bool must_succeed;
+  };
+  std::vector<Case> cases = {
+      {"NaN ranges", base(&nans, &path), true},
+      {"infinite ranges", base(&infs, &path), true},
+      {"negative ranges", base(&negative, &path), true},
+      {"empty global path", base(&good, &no_path), true},
+      {"one-point global path", base(&good, &one_point), true},
+      {"empty scan", base(&empty, &path), false},
+  };
+  LocalPlanInput at_goal = base(&good, &path);
+  at_goal.goal = at_goal.subgoal = start;
+  cases.push_back({"goal at the robot", at_goal, true});
+  for (Case& c : cases) {
+    planner->Reset();
+    Twist v = c.input.velocity;
+    for (int k = 0; k < 5; ++k) {  // a few calls: state must stay sane too
+      c.input.velocity = v;
+      c.input.time_s = 0.1 * k;
+      auto r = planner->Plan(c.input);
+      if (!r.ok()) {
+        EXPECT_FALSE(c.must_succeed) << c.what << ": " << r.status();
+        EXPECT_FALSE(r.status().message().empty()) << c.what;
+        break;
+      }
+      const Twist& cmd = r->command;
+      ASSERT_TRUE(std::isfinite(cmd.v) && std::isfinite(cmd.w)) << c.what << " call " << k;
+      EXPECT_GE(cmd.v, robot.v_min_mps - 1e-9) << c.what;
+      EXPECT_LE(cmd.v, robot.v_max_mps + 1e-9) << c.what;
+      EXPECT_LE(std::abs(cmd.w), robot.w_max_radps + 1e-9) << c.what;
+      v = cmd;
+    }
+  }
+  for (const auto& [what, pose, velocity] :
+       {std::tuple<const char*, Pose2, Twist>{"NaN pose", Pose2{nan, 2.0, 0.0}, Twist{}},
+        {"infinite heading", Pose2{2.0, 2.0, inf}, Twist{}},
+        {"NaN velocity", start, Twist{nan, 0.0}},
+        {"infinite turn rate", start, Twist{0.0, -inf}}}) {
+    LocalPlanInput in = base(&good, &path);
+    in.pose = pose;
+    in.velocity = velocity;
+    auto r = planner->Plan(in);
+    EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument) << what;
+  }
+}
+
 }  // namespace aio

@@ -31,6 +31,11 @@
 //                     (no global path): Plan() never errors, no collision.
 //   kScanOnlyObstacle an obstacle missing from the map but visible in the
 //                     scan lies on the path: no collision, goal reached.
+//   kBadInput         single calls with NaN / infinite / negative scan
+//                     ranges, an empty scan, empty and one-point global
+//                     paths, the goal at the robot: a finite command
+//                     within the limits; non-finite poses and velocities:
+//                     an InvalidArgument error. Never a crash.
 
 #include <optional>
 #include <ostream>
@@ -53,11 +58,12 @@ enum ConformanceCheck : unsigned {
   kLimits = 1u << 2,
   kUnreachableGoal = 1u << 3,
   kScanOnlyObstacle = 1u << 4,
+  kBadInput = 1u << 5,
 };
 
 struct ConformanceChecks {
   unsigned mask = kWallInFront | kReachGoal | kLimits | kUnreachableGoal |
-                  kScanOnlyObstacle;
+                  kScanOnlyObstacle | kBadInput;
 
   static ConformanceChecks All() { return ConformanceChecks(); }
   static ConformanceChecks Only(unsigned mask) {

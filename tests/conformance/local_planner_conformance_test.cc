@@ -8,10 +8,10 @@ namespace {
 AIO_LOCAL_PLANNER_CONFORMANCE(Dwa, MakeConformanceCase("dwa", "dwa {}"));
 
 // straight_line ignores obstacles and does not limit acceleration: only the
-// empty-room check applies to it.
+// empty-room and bad-input checks apply to it.
 AIO_LOCAL_PLANNER_CONFORMANCE(
     StraightLine, MakeConformanceCase("straight_line", "straight_line {}",
-                                      ConformanceChecks::Only(kReachGoal)));
+                                      ConformanceChecks::Only(kReachGoal | kBadInput)));
 
 }  // namespace
 }  // namespace aio
