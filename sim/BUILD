@@ -25,21 +25,6 @@ cc_library(
 )
 
 cc_library(
-    name = "ros_map_loader",
-    srcs = ["ros_map_loader.cc"],
-    hdrs = ["ros_map_loader.h"],
-    deps = [
-        "//core:file_io",
-        "//core:occupancy_grid",
-        "//core:status_macros",
-        "//third_party:absl",
-        "//third_party:png",
-        "//third_party:stb",
-        "//third_party:yaml_cpp",
-    ],
-)
-
-cc_library(
     name = "map_generator",
     srcs = ["map_generator.cc"],
     hdrs = ["map_generator.h"],
@@ -64,26 +49,13 @@ cc_library(
 )
 
 cc_library(
-    name = "arena_scenario",
-    srcs = ["arena_scenario.cc"],
-    hdrs = ["arena_scenario.h"],
-    deps = [
-        "//core:file_io",
-        "//core:geometry",
-        "//core:status_macros",
-        "//third_party:absl",
-        "//third_party:nlohmann_json",
-    ],
-)
-
-cc_library(
     name = "world_map",
     srcs = ["world_map.cc"],
     hdrs = ["world_map.h"],
     deps = [
-        ":arena_scenario",
+        "//formats:arena_scenario",
         ":map_generator",
-        ":ros_map_loader",
+        "//formats:ros_map",
         ":start_goal_sampler",
         "//core:file_io",
         "//core:occupancy_grid",
@@ -189,11 +161,11 @@ cc_library(
 cc_library(
     name = "sim",
     deps = [
-        ":arena_scenario",
+        "//formats:arena_scenario",
         ":episode",
         ":episode_layout",
         ":map_generator",
-        ":ros_map_loader",
+        "//formats:ros_map",
         ":start_goal_sampler",
         ":world",
         ":world_map",
@@ -236,17 +208,6 @@ cc_binary(
 )
 
 cc_test(
-    name = "ros_map_loader_test",
-    srcs = ["test/ros_map_loader_test.cc"],
-    data = ["//data:arena_eval"],
-    deps = [
-        ":ros_map_loader",
-        "//third_party:png",
-        "//third_party:gtest_main",
-    ],
-)
-
-cc_test(
     name = "map_generator_test",
     srcs = ["test/map_generator_test.cc"],
     deps = [
@@ -262,7 +223,7 @@ cc_test(
     srcs = ["test/arena_scenario_test.cc"],
     data = ["//data:arena_eval"],
     deps = [
-        ":arena_scenario",
+        "//formats:arena_scenario",
         ":episode",
         ":episode_layout",
         ":sim_test_util",

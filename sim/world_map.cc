@@ -7,7 +7,7 @@
 #include "core/file_io.h"
 #include "core/status_macros.h"
 #include "sim/map_generator.h"
-#include "sim/ros_map_loader.h"
+#include "formats/ros_map.h"
 #include "sim/start_goal_sampler.h"
 
 namespace aio {

@@ -17,7 +17,7 @@
 #include "absl/status/statusor.h"
 #include "core/occupancy_grid.h"
 #include "proto/experiment_spec.pb.h"
-#include "sim/arena_scenario.h"
+#include "formats/arena_scenario.h"
 #include "sim/start_goal_sampler.h"
 
 namespace aio {

@@ -2,24 +2,6 @@
 # eval map.   bazel run //planning:planner_benchmark
 package(default_visibility = ["//visibility:public"])
 
-# Benchmark-local map/scenario reader (libpng, yaml-cpp, nlohmann_json):
-# planning may not depend on sim/'s loader.
-cc_library(
-    name = "arena_map_reader",
-    srcs = ["arena_map_reader.cc"],
-    hdrs = ["arena_map_reader.h"],
-    visibility = ["//tests:__subpackages__"],
-    deps = [
-        "//core:file_io",
-        "//core:geometry",
-        "//core:occupancy_grid",
-        "//third_party:absl",
-        "//third_party:nlohmann_json",
-        "//third_party:png",
-        "//third_party:yaml_cpp",
-    ],
-)
-
 cc_binary(
     name = "planner_benchmark",
     # The TEB/MPC closed-loop driver lives in the testonly test_support.
@@ -27,7 +9,8 @@ cc_binary(
     srcs = ["planner_benchmark.cc"],
     data = ["//data:arena_eval"],
     deps = [
-        ":arena_map_reader",
+        "//formats:arena_scenario",
+        "//formats:ros_map",
         "//core:file_io",
         "//perception:costmap",
         "//perception:dynamic_scan",

@@ -10,8 +10,7 @@
 //
 //   bazel run //planning:planner_benchmark
 //
-// The map is read with a benchmark-local libpng reader
-// (arena_map_reader.h), so that planning does not depend on sim/.
+// The map and scenario are read by formats/ (one reader per file format).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,7 +23,8 @@
 #include "perception/costmap.h"
 #include "perception/dynamic_scan.h"
 #include "perception/static_scan_renderer.h"
-#include "planning/benchmark/arena_map_reader.h"
+#include "formats/arena_scenario.h"
+#include "formats/ros_map.h"
 #include "planning/global/global_planner.h"
 #include "planning/global/grid_search_planner.h"
 #include "planning/global/subgoal_sampler.h"
@@ -67,9 +67,12 @@ void DrawDiscs(const Pose2& pose, const std::vector<Vec2>& centres,
 // Everything the benchmarks share, built once.
 struct Arena {
   Arena() {
-    grid = OrDie(ReadArenaMap(ResolveInputPath(kMapYaml)), kMapYaml);
-    scenario =
-        OrDie(ReadArenaStartGoal(ResolveInputPath(kScenario)), kScenario);
+    grid = OrDie(LoadRosMap(ResolveInputPath(kMapYaml)), kMapYaml);
+    const ArenaScenario file =
+        OrDie(LoadArenaScenario(ResolveInputPath(kScenario), ""), kScenario);
+    scenario.start = Pose2{file.robot_position.x(), file.robot_position.y(), 0.0};
+    scenario.goal = Pose2{file.robot_goal.x(), file.robot_goal.y(), 0.0};
+    for (const ArenaAgent& agent : file.agents) scenario.pedestrians.push_back(agent.position);
     costmap.emplace(OrDie(Costmap::Create(grid, perception), "costmap"));
     renderer.emplace(OrDie(
         StaticScanRenderer::Create(
@@ -104,7 +107,10 @@ struct Arena {
 
   perception::PerceptionConfig perception;
   OccupancyGrid grid;
-  ArenaStartGoal scenario;
+  struct {
+    Pose2 start, goal;
+    std::vector<Vec2> pedestrians;  // the agents' start positions
+  } scenario;
   std::optional<Costmap> costmap;
   std::optional<StaticScanRenderer> renderer;
   Path2 path;

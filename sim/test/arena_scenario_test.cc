@@ -1,4 +1,4 @@
-#include "sim/arena_scenario.h"
+#include "formats/arena_scenario.h"
 
 #include <gtest/gtest.h>
 

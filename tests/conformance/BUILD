@@ -50,7 +50,8 @@ cc_test(
     deps = [
         ":local_planner_conformance",
         "//core:file_io",
-        "//planning/benchmark:arena_map_reader",
+        "//formats:arena_scenario",
+        "//formats:ros_map",
         "//planning/local:local_planner_registry",
         "//planning/local/dwa:dwa_planner",
         "//third_party:gtest_main",
@@ -65,7 +66,7 @@ cc_test(
     deps = [
         "//core:file_io",
         "//perception:static_scan_renderer",
-        "//planning/benchmark:arena_map_reader",
+        "//formats:ros_map",
         "//sim:lidar",
         "//sim:wall_boxes",
         "//third_party:gtest_main",

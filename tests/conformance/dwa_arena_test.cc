@@ -5,7 +5,8 @@
 
 #include "core/file_io.h"
 #include "gtest/gtest.h"
-#include "planning/benchmark/arena_map_reader.h"
+#include "formats/arena_scenario.h"
+#include "formats/ros_map.h"
 #include "planning/local/local_planner_registry.h"
 #include "tests/conformance/local_planner_conformance.h"
 
@@ -16,16 +17,16 @@ class DwaArenaTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DwaArenaTest, ReachesTheScenarioGoal) {
   const std::string map = GetParam();
-  auto grid = ReadArenaMap(
+  auto grid = LoadRosMap(
       ResolveInputPath("data/arena_eval/maps/" + map + "/map.yaml"));
   ASSERT_TRUE(grid.ok()) << grid.status();
-  auto sg = ReadArenaStartGoal(
-      ResolveInputPath("data/arena_eval/scenarios/" + map + "_obs05.json"));
+  auto sg = LoadArenaScenario(
+      ResolveInputPath("data/arena_eval/scenarios/" + map + "_obs05.json"), "");
   ASSERT_TRUE(sg.ok()) << sg.status();
   ConformanceScenario s;
   s.known = s.truth = *grid;
-  s.start = sg->start;
-  s.goal = sg->goal;
+  s.start = Pose2{sg->robot_position.x(), sg->robot_position.y(), 0.0};
+  s.goal = Pose2{sg->robot_goal.x(), sg->robot_goal.y(), 0.0};
   planning::GlobalPlannerConfig global;
   global.mutable_astar();
   s.global_planner = global;

@@ -8,7 +8,7 @@
 #include "core/file_io.h"
 #include "gtest/gtest.h"
 #include "perception/static_scan_renderer.h"
-#include "planning/benchmark/arena_map_reader.h"
+#include "formats/ros_map.h"
 #include "sim/lidar.h"
 #include "sim/wall_boxes.h"
 
@@ -48,7 +48,7 @@ void ExpectScansAgree(const OccupancyGrid& grid, uint32_t seed, int poses) {
 
 TEST(StaticScanVsSimLidarTest, ArenaMaps) {
   for (const char* map : {"eval_indoor", "eval_outdoor"}) {
-    auto grid = ReadArenaMap(ResolveInputPath(
+    auto grid = LoadRosMap(ResolveInputPath(
         std::string("data/arena_eval/maps/") + map + "/map.yaml"));
     ASSERT_TRUE(grid.ok()) << grid.status();
     ExpectScansAgree(*grid, 1, 200);

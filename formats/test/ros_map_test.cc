@@ -1,4 +1,4 @@
-#include "sim/ros_map_loader.h"
+#include "formats/ros_map.h"
 
 #include <gtest/gtest.h>
 #include <png.h>
