@@ -109,6 +109,7 @@ cc_library(
     hdrs = ["sweep_runner.h"],
     deps = [
         ":experiment_runner",
+        ":results_table",
         ":sweep_spec_cc_proto",
         "//core:file_io",
         "//core:status_macros",

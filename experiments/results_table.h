@@ -110,6 +110,9 @@ struct SummaryRow {
   std::vector<double> metrics;
 };
 
+// One CSV line split into fields, honouring double quotes ("" is a quote).
+std::vector<std::string> SplitCsvLine(const std::string& line);
+
 // Percentile (0..100) by linear interpolation; 0 for an empty input.
 double Percentile(std::vector<double> values, double pct);
 

@@ -15,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/status_macros.h"
 #include "experiments/experiment_runner.h"
+#include "experiments/results_table.h"
 #include "learning/trainer.h"
 #include "proto/field_path.h"
 #include "proto/text_spec.h"
@@ -53,31 +54,6 @@ std::string CsvField(const std::string& v) {
   std::string quoted = "\"";
   for (char c : v) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
-}
-
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
 }
 
 // Index tuples of the points: every combination (GRID) or the i-th of each
