@@ -83,3 +83,5 @@ sh_test(
     ],
     tags = ["exclusive"],
 )
+
+exports_files(["testdata/kill_resume.textproto"])
