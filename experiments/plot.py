@@ -305,6 +305,33 @@ def plot_training(runs, out_dir, title):
     single = len(runs) == 1
     for k, (label, folder) in enumerate(runs):
         metrics, evals = training_series(folder)
+        imitation_path = os.path.join(folder, "imitation.csv")
+        rounds = ([{key: number(v) for key, v in r.items()} for r in read_csv(imitation_path)]
+                  if os.path.exists(imitation_path) else [])
+        if rounds and single:  # DAgger rounds: the teacher's agreement, the mixed policy's episodes
+            rx = [r["env_steps"] for r in rounds]
+            ax_rate.plot(rx, [r["agreement"] for r in rounds], marker="s", ms=4, color="#6a3d9a",
+                         lw=1.4, label="imitation round: agent agrees with the teacher")
+            ax_rate.plot(rx, [r["success_rate"] for r in rounds], marker="s", ms=4, ls=":",
+                         color="#2ca02c", lw=1.2, label="imitation round: success")
+            ax_rate.plot(rx, [r["collision_rate"] for r in rounds], marker="s", ms=4, ls=":",
+                         color="#d62728", lw=1.2, label="imitation round: collision")
+            ax_stage.step(rx, [r["stage"] for r in rounds], where="post", color="#6a3d9a",
+                          label="imitation")
+        if evals and not metrics:
+            ex = [r["env_steps"] for r in evals]
+            ax_rate.plot(ex, [r["success_rate"] for r in evals], marker="o", ms=3,
+                         color="#006d2c", lw=1.6, label="evaluation: success")
+            ax_rate.plot(ex, [r["collision_rate"] for r in evals], marker="o", ms=3,
+                         color="#a50f15", lw=1.6, label="evaluation: collision")
+        if rounds and not metrics and single:  # imitation only: the cloning in the free panels
+            ax_ret.plot(rx, [r["bc_loss"] for r in rounds], marker="s", color="#6a3d9a")
+            ax_ret.set_title("imitation: cross-entropy after each round's cloning", fontsize=9)
+            ax_ent.plot(rx, [r["bc_accuracy"] for r in rounds], marker="s", color="#6a3d9a")
+            ax_ent.set_title("imitation: accuracy on all pairs so far", fontsize=9)
+            last = rounds[-1]
+            title = (f"{title}: {len(rounds)} imitation rounds, {int(last['env_steps']):,} "
+                     f"decisions, {last['wall_s'] / 60:.1f} min")
         if not metrics:
             continue
         c = FALLBACK[k % len(FALLBACK)] if not single else None
