@@ -17,7 +17,8 @@ echo "seconds,episodes,rss_mib" > "$out/rss.csv"
 start=$(date +%s)
 while kill -0 "$pid" 2> /dev/null; do
   rss=$(awk '/^VmRSS/ {print $2}' "/proc/$pid/status" 2> /dev/null || true)
-  done_rows=$(($(wc -l < "$out/episodes.partial.csv" 2> /dev/null || echo 1) - 1))
+  done_rows=0
+  [ -f "$out/episodes.partial.csv" ] && done_rows=$(($(wc -l < "$out/episodes.partial.csv") - 1))
   [ -n "$rss" ] && echo "$(($(date +%s) - start)),$done_rows,$(awk -v k="$rss" 'BEGIN {printf "%.1f", k / 1024}')" >> "$out/rss.csv"
   sleep 1
 done
@@ -29,7 +30,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 out = sys.argv[1]
 rows = [r for r in csv.DictReader(open(os.path.join(out, "rss.csv"))) if int(r["episodes"]) > 0]
-total = max(int(r["episodes"]) for r in rows)
+total = sum(1 for _ in open(os.path.join(out, "episodes.csv"))) - 1
 after10 = next(float(r["rss_mib"]) for r in rows if int(r["episodes"]) >= total / 10)
 peak = max(float(r["rss_mib"]) for r in rows)
 last = float(rows[-1]["rss_mib"])
