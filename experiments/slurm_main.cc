@@ -139,7 +139,8 @@ std::string TaskScript(const Launch& l) {
   const std::string bin = JoinPath(l.slurm, "bin");
   std::string s = Header(l, "aio-" + l.name, "logs/task-%a.out", true);
   absl::StrAppend(&s, "# Resubmit one failed task: sbatch --array=I ", JoinPath(l.slurm, "run.sbatch"),
-                  "\n# (it resumes), then the merge: sbatch ", JoinPath(l.slurm, "merge.sbatch"),
+                  "\n# (it resumes; --parsable prints its id J), then the merge after it:\n"
+                  "#   sbatch --dependency=afterok:J ", JoinPath(l.slurm, "merge.sbatch"),
                   "\nset -u\ncd ", Quote(l.workdir), " || exit 1\n",
                   "i=$SLURM_ARRAY_TASK_ID\n",
                   "threads=${SLURM_CPUS_PER_TASK:-1}\n");
@@ -239,7 +240,8 @@ int Wait(const Launch& l, const std::string& array_id, const std::string& merge_
   if (!failed.empty()) {
     std::fprintf(stderr,
                  "[slurm] task(s) failed: %s; logs %s/logs/task-I.out. Resubmit: "
-                 "sbatch --array=I %s/run.sbatch, then sbatch %s/merge.sbatch\n",
+                 "sbatch --parsable --array=I %s/run.sbatch (prints J), then "
+                 "sbatch --dependency=afterok:J %s/merge.sbatch\n",
                  absl::StrJoin(failed, " ").c_str(), l.slurm.c_str(), l.slurm.c_str(),
                  l.slurm.c_str());
     return 1;
@@ -365,7 +367,8 @@ int main(int argc, char** argv) {
       "submitted %s: array job %s (%d tasks), merge job %s after it\n"
       "  watch:    squeue -j %s,%s\n"
       "  logs:     %s/logs/\n"
-      "  a task failed? sbatch --array=I %s   (it resumes), then sbatch %s\n"
+      "  a task failed? sbatch --parsable --array=I %s   (it resumes; prints J),\n"
+      "                 then sbatch --dependency=afterok:J %s\n"
       "  results:  %s/%s when the merge has run\n",
       l.name.c_str(), array_id->c_str(), l.tasks, merge_id->c_str(), array_id->c_str(),
       merge_id->c_str(), l.slurm.c_str(), run_path.c_str(), merge_path.c_str(), l.out.c_str(),
