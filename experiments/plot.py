@@ -303,6 +303,7 @@ def plot_training(runs, out_dir, title):
     fig, axes = plt.subplots(2, 2, figsize=(12, 7.5), squeeze=False)
     (ax_rate, ax_ret), (ax_stage, ax_ent) = axes
     single = len(runs) == 1
+    imitation_only = False
     for k, (label, folder) in enumerate(runs):
         metrics, evals = training_series(folder)
         imitation_path = os.path.join(folder, "imitation.csv")
@@ -329,6 +330,7 @@ def plot_training(runs, out_dir, title):
             ax_ret.set_title("imitation: cross-entropy after each round's cloning", fontsize=9)
             ax_ent.plot(rx, [r["bc_accuracy"] for r in rounds], marker="s", color="#6a3d9a")
             ax_ent.set_title("imitation: accuracy on all pairs so far", fontsize=9)
+            imitation_only = True
             last = rounds[-1]
             title = (f"{title}: {len(rounds)} imitation rounds, {int(last['env_steps']):,} "
                      f"decisions, {last['wall_s'] / 60:.1f} min")
@@ -364,9 +366,10 @@ def plot_training(runs, out_dir, title):
                      f"{int(last['update'])} updates, {last['wall_s'] / 60:.1f} min")
     ax_rate.set_ylim(-0.02, 1.02)
     ax_rate.set_ylabel("rate per episode")
-    ax_ret.set_ylabel("mean return of training episodes (rolling)")
+    ax_ret.set_ylabel("cloning loss" if imitation_only
+                      else "mean return of training episodes (rolling)")
     ax_stage.set_ylabel("curriculum stage")
-    ax_ent.set_ylabel("policy entropy")
+    ax_ent.set_ylabel("cloning accuracy" if imitation_only else "policy entropy")
     for ax in (ax_rate, ax_ret, ax_stage, ax_ent):
         ax.set_xlabel("environment steps (a switch: decisions)")
         ax.grid(alpha=0.3)
