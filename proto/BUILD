@@ -11,6 +11,7 @@ proto_library(
         "//learning/planners/rlca:rlca_config_proto",
         "//planning/local/dwa:dwa_config_proto",
         "//planning/local/mpc:mpc_config_proto",
+        "//planning/local/safety:safety_filter_config_proto",
         "//planning/local/straight_line:straight_line_config_proto",
         "//planning/local/teb:teb_config_proto",
         "//planning/switch:planner_switch_config_proto",

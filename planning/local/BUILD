@@ -22,6 +22,7 @@ cc_library(
         "//core:robot_model",
         "//proto:local_planner_config_cc_proto",
         "//core:kind_registry",
+        "//planning/local/safety:safety_filter",
         "//third_party:absl",
     ],
 )

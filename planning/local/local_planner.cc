@@ -47,6 +47,8 @@ absl::string_view PlanTerminationName(PlanTermination t) {
       return "infeasible";
     case PlanTermination::kEvasive:
       return "evasive";
+    case PlanTermination::kFiltered:
+      return "filtered";
   }
   return "unknown";
 }

@@ -62,6 +62,8 @@ enum class PlanTermination {
   kInfeasible,   // no admissible command; command is a safe stop
   kEvasive,      // a plan was found, but the command steps aside from a
                  // dynamic obstacle it passes too close to (TEB/MPC evasion)
+  kFiltered,     // the safety filter behind the planner changed its command
+                 // (planning/local/safety/safety_filter.h)
 };
 
 absl::string_view PlanTerminationName(PlanTermination t);

@@ -3,6 +3,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "core/kind_registry.h"
+#include "planning/local/safety/safety_filter.h"
 
 namespace aio {
 namespace {
@@ -33,7 +34,14 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> CreateLocalPlanner(
         " is not linked into this binary (linked: ",
         absl::StrJoin(RegisteredLocalPlanners(), ", "), ")"));
   }
-  return entry->factory(config, robot);
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> planner = entry->factory(config, robot);
+  if (!planner.ok() || !config.has_safety()) return planner;
+  if (absl::Status ok = CheckSafetyFilterConfig(config.safety()); !ok.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "planner '", LocalPlannerLabel(config), "': ", ok.message()));
+  }
+  return std::unique_ptr<LocalPlanner>(
+      std::make_unique<SafetyFilteredPlanner>(*std::move(planner), config.safety()));
 }
 
 std::string LocalPlannerLabel(const proto::LocalPlannerConfig& config) {

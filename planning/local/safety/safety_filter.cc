@@ -1,0 +1,214 @@
+#include "planning/local/safety/safety_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+
+namespace aio {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSlack = 1e-3;  // m: "not closer than now" tolerance
+
+struct Disc {  // a pedestrian in the robot frame at the start of the rollout
+  Vec2 position;
+  Vec2 velocity;
+  double radius;
+};
+
+Vec2 ToRobotFrame(const Pose2& pose, const Vec2& world) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const Vec2 d = world - Vec2(pose.x, pose.y);
+  return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+}
+
+Vec2 RotateToRobotFrame(const Pose2& pose, const Vec2& world) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  return Vec2(c * world.x() + s * world.y(), -s * world.x() + c * world.y());
+}
+
+// The scan's returns (robot frame) that a rollout can come near.
+std::vector<Vec2> NearReturns(const Scan& scan, double reach_m) {
+  std::vector<Vec2> points;
+  for (int i = 0; i < scan.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (r >= scan.range_max_m || r > reach_m) continue;
+    const double a = scan.angle(i);
+    points.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return points;
+}
+
+// Smallest clearance at robot position `p` (time t into the rollout),
+// expressed against the pedestrian margin: a scan return at distance d
+// counts as d + (pedestrian margin - static margin), so that one threshold
+// serves both.
+double ClearanceAt(const Vec2& p, double t, const std::vector<Vec2>& returns,
+                   const std::vector<Disc>& discs, double static_bonus) {
+  double best = kInf;
+  for (const Vec2& q : returns) best = std::min(best, (q - p).squaredNorm());
+  best = std::sqrt(best) + static_bonus;
+  for (const Disc& d : discs) {
+    best = std::min(best, (d.position + t * d.velocity - p).norm() - d.radius);
+  }
+  return best;
+}
+
+// Smallest clearance over the rollout's steps 1..K of `command` held.
+double RolloutClearance(const planning::SafetyFilterConfig& config,
+                        const Twist& command, const std::vector<Vec2>& returns,
+                        const std::vector<Disc>& discs) {
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(config.horizon_s() / config.step_s() - 1e-9)));
+  const double dt = config.step_s();
+  double x = 0.0, y = 0.0, th = 0.0, worst = kInf;
+  for (int k = 1; k <= steps; ++k) {
+    // Midpoint heading: second-order accurate on the arc.
+    const double mid = th + 0.5 * command.w * dt;
+    x += command.v * std::cos(mid) * dt;
+    y += command.v * std::sin(mid) * dt;
+    th += command.w * dt;
+    worst = std::min(worst, ClearanceAt(Vec2(x, y), k * dt, returns, discs,
+                                        config.min_clearance_m() - config.min_static_clearance_m()));
+  }
+  return worst;
+}
+
+}  // namespace
+
+absl::Status CheckSafetyFilterConfig(const planning::SafetyFilterConfig& config) {
+  auto bad = [](const char* field, double value, const char* want) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("safety.", field, " = ", value, ": must be ", want));
+  };
+  if (!(config.horizon_s() > 0.0) || !std::isfinite(config.horizon_s())) {
+    return bad("horizon_s", config.horizon_s(), "> 0");
+  }
+  if (!(config.step_s() > 0.0) || config.step_s() > config.horizon_s()) {
+    return bad("step_s", config.step_s(), "in (0, horizon_s]");
+  }
+  if (!(config.min_clearance_m() >= 0.0) || !std::isfinite(config.min_clearance_m())) {
+    return bad("min_clearance_m", config.min_clearance_m(), ">= 0");
+  }
+  if (config.window_speeds() < 2 || config.window_turn_rates() < 2) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "safety.window_speeds = ", config.window_speeds(), ", window_turn_rates = ",
+        config.window_turn_rates(), ": each must be >= 2"));
+  }
+  if (!(config.min_static_clearance_m() >= 0.0) ||
+      config.min_static_clearance_m() > config.min_clearance_m()) {
+    return bad("min_static_clearance_m", config.min_static_clearance_m(),
+               "in [0, min_clearance_m]");
+  }
+  for (double s : config.speed_scales()) {
+    if (!(s >= 0.0 && s < 1.0)) return bad("speed_scales[]", s, "in [0, 1)");
+  }
+  return absl::OkStatus();
+}
+
+SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
+                             const RobotModel& robot, const Pose2& pose,
+                             const Scan& scan,
+                             const std::vector<DynamicObstacle>& obstacles,
+                             const Twist& command) {
+  const double reach = std::max(std::abs(robot.v_max_mps), std::abs(robot.v_min_mps)) *
+                           config.horizon_s() +
+                       config.min_clearance_m() + 0.5;  // the larger margin
+  const std::vector<Vec2> returns = NearReturns(scan, reach);
+  std::vector<Disc> discs;
+  if (config.predict_obstacles()) {
+    for (const DynamicObstacle& o : obstacles) {
+      discs.push_back({ToRobotFrame(pose, o.position),
+                       RotateToRobotFrame(pose, o.velocity), o.radius});
+    }
+  }
+  const double now = ClearanceAt(Vec2::Zero(), 0.0, returns, discs,
+                                 config.min_clearance_m() - config.min_static_clearance_m());
+  // Admissible: clear by min_clearance_m, or (already closer) not closer
+  // than now.
+  const double threshold = std::min(config.min_clearance_m(), now) - kSlack;
+  auto admissible = [&](const Twist& c, double* clearance) {
+    *clearance = RolloutClearance(config, c, returns, discs);
+    return *clearance >= threshold;
+  };
+  SafetyDecision decision{command, false, 0.0};
+  if (admissible(command, &decision.clearance_m)) return decision;
+
+  std::vector<double> scales(config.speed_scales().begin(), config.speed_scales().end());
+  if (scales.empty()) scales = {0.75, 0.5, 0.25, 0.0};
+  std::sort(scales.rbegin(), scales.rend());
+  std::vector<Twist> tried;
+  for (double s : scales) {
+    // Slower along the same arc: the smallest change to what was planned.
+    const Twist slower{s * command.v, command.w};
+    double clearance = 0.0;
+    if (admissible(slower, &clearance)) return {slower, true, clearance};
+    tried.push_back(slower);
+  }
+  if (config.escape()) {
+    // The command window: the admissible command nearest the planned one,
+    // or (none admissible: someone walks into the robot) the one keeping
+    // the largest clearance.
+    const int nv = config.window_speeds();
+    const int nw = config.window_turn_rates();
+    for (int i = 0; i < nv; ++i) {
+      const double v = robot.v_min_mps + (robot.v_max_mps - robot.v_min_mps) * i / (nv - 1);
+      for (int j = 0; j < nw; ++j) {
+        tried.push_back({v, -robot.w_max_radps + 2.0 * robot.w_max_radps * j / (nw - 1)});
+      }
+    }
+  }
+  const double v_span = std::max(1e-9, robot.v_max_mps - robot.v_min_mps);
+  const double w_span = std::max(1e-9, 2.0 * robot.w_max_radps);
+  SafetyDecision nearest{command, true, -kInf}, clearest{command, true, -kInf};
+  double nearest_change = kInf;
+  for (const Twist& c : tried) {
+    double clearance = 0.0;
+    const bool ok = admissible(c, &clearance);
+    const double change = std::abs(c.v - command.v) / v_span + std::abs(c.w - command.w) / w_span;
+    if (ok && change < nearest_change) {
+      nearest_change = change;
+      nearest = {c, true, clearance};
+    }
+    if (clearance > clearest.clearance_m + 1e-9) clearest = {c, true, clearance};
+  }
+  return nearest_change < kInf ? nearest : clearest;
+}
+
+SafetyFilteredPlanner::SafetyFilteredPlanner(
+    std::unique_ptr<LocalPlanner> inner, const planning::SafetyFilterConfig& config)
+    : LocalPlanner(inner->name(), inner->robot()),
+      inner_(std::move(inner)),
+      config_(config) {}
+
+std::unique_ptr<LocalPlanner> SafetyFilteredPlanner::Clone() const {
+  auto copy = std::make_unique<SafetyFilteredPlanner>(inner_->Clone(), config_);
+  copy->interventions_ = interventions_;
+  return copy;
+}
+
+LocalPlanResult SafetyFilteredPlanner::DoPlan(const LocalPlanInput& input) {
+  absl::StatusOr<LocalPlanResult> planned = inner_->Plan(input);
+  if (!planned.ok()) {
+    // Cannot happen: the input passed this planner's validation, which is
+    // the inner's. Stop rather than drive blind.
+    LocalPlanResult stop;
+    stop.termination = PlanTermination::kInfeasible;
+    return stop;
+  }
+  LocalPlanResult result = *std::move(planned);
+  const SafetyDecision decision = FilterCommand(
+      config_, robot(), input.pose, *input.scan, *input.obstacles, result.command);
+  if (decision.intervened) {
+    ++interventions_;
+    result.command = decision.command;
+    result.termination = PlanTermination::kFiltered;
+  }
+  if (result.driven_by.empty()) result.driven_by = inner_->name();
+  return result;
+}
+
+}  // namespace aio

@@ -1,0 +1,140 @@
+#include "planning/local/safety/safety_filter.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "gtest/gtest.h"
+#include "planning/local/local_planner_registry.h"
+#include "planning/local/test_support/planner_scene.h"
+#include "proto/local_planner_config.pb.h"
+
+namespace aio {
+namespace {
+
+using test_support::AddBox;
+using test_support::MakeEmptyGrid;
+using test_support::MakeScene;
+using test_support::PlannerScene;
+
+double MinRange(const Scan& scan) {
+  return *std::min_element(scan.ranges.begin(), scan.ranges.end());
+}
+
+// A 10 x 6 m room (0.05 m cells) with a box across the straight path from
+// (1.5, 3) to (8.5, 3), the box's near face at x = 4.
+PlannerScene BoxRoom() {
+  OccupancyGrid grid = MakeEmptyGrid(200, 120, 0.05, true);
+  AddBox(4.0, 2.0, 4.6, 4.0, &grid);
+  absl::StatusOr<PlannerScene> scene =
+      MakeScene(grid, Pose2{1.5, 3.0, 0.0}, Pose2{8.5, 3.0, 0.0});
+  EXPECT_TRUE(scene.ok()) << scene.status();
+  return *std::move(scene);
+}
+
+std::unique_ptr<LocalPlanner> StraightLine(bool safety) {
+  proto::LocalPlannerConfig config;
+  config.mutable_straight_line();
+  if (safety) config.mutable_safety();
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> planner =
+      CreateLocalPlanner(config, RobotModel{});
+  EXPECT_TRUE(planner.ok()) << planner.status();
+  return *std::move(planner);
+}
+
+// Drives `planner` for 30 s of 0.1 s steps; returns the smallest range seen.
+double DriveAtBox(LocalPlanner* planner, int* filtered_calls = nullptr) {
+  PlannerScene scene = BoxRoom();
+  double closest = MinRange(scene.scan);
+  for (int step = 0; step < 300; ++step) {
+    absl::StatusOr<LocalPlanResult> result = planner->Plan(scene.Input());
+    EXPECT_TRUE(result.ok()) << result.status();
+    if (filtered_calls != nullptr) {
+      *filtered_calls += result->termination == PlanTermination::kFiltered;
+    }
+    scene.Step(result->command, 0.1);
+    closest = std::min(closest, MinRange(scene.scan));
+  }
+  return closest;
+}
+
+TEST(SafetyFilterTest, ClearCommandPassesUnchanged) {
+  PlannerScene scene = BoxRoom();  // box 2.5 m ahead: 1 s at 0.3 m/s is clear
+  const SafetyDecision d = FilterCommand(planning::SafetyFilterConfig(), RobotModel{},
+                                         scene.pose, scene.scan, {}, Twist{0.3, 0.1});
+  EXPECT_FALSE(d.intervened);
+  EXPECT_DOUBLE_EQ(d.command.v, 0.3);
+  EXPECT_DOUBLE_EQ(d.command.w, 0.1);
+  EXPECT_GT(d.clearance_m, 2.0);
+}
+
+TEST(SafetyFilterTest, SlowsDownBeforeAWall) {
+  PlannerScene scene = BoxRoom();
+  scene.pose = Pose2{3.5, 3.0, 0.0};  // 0.5 m from the box
+  scene.Rescan();
+  const planning::SafetyFilterConfig config;
+  const SafetyDecision d =
+      FilterCommand(config, RobotModel{}, scene.pose, scene.scan, {}, Twist{0.3, 0.0});
+  EXPECT_TRUE(d.intervened);
+  EXPECT_LT(d.command.v, 0.3);
+  EXPECT_GE(d.command.v, 0.0);
+  EXPECT_GE(d.clearance_m, config.min_clearance_m() - 1e-3);
+}
+
+TEST(SafetyFilterTest, BacksAwayFromAPedestrianWalkingIntoTheRobot) {
+  PlannerScene scene = BoxRoom();
+  scene.pose = Pose2{2.0, 3.0, 0.0};
+  // Head-on at 0.5 m/s, 0.9 m from the robot's centre to its surface.
+  std::vector<DynamicObstacle> people(1);
+  people[0].position = Vec2(3.2, 3.0);
+  people[0].velocity = Vec2(-0.5, 0.0);
+  people[0].radius = 0.3;
+  scene.obstacles = people;
+  scene.Rescan();
+  const SafetyDecision stay = FilterCommand(planning::SafetyFilterConfig(), RobotModel{},
+                                            scene.pose, scene.scan, people, Twist{0.0, 0.0});
+  EXPECT_TRUE(stay.intervened);
+  EXPECT_LT(stay.command.v, 0.0);  // backs up: the least bad of what it tried
+
+  planning::SafetyFilterConfig blind;
+  blind.set_predict_obstacles(false);  // the person as a static return
+  const SafetyDecision static_view =
+      FilterCommand(blind, RobotModel{}, scene.pose, scene.scan, people, Twist{0.0, 0.0});
+  EXPECT_FALSE(static_view.intervened);
+}
+
+TEST(SafetyFilterTest, ClosedLoopKeepsClearWhereTheBarePlannerHitsTheBox) {
+  std::unique_ptr<LocalPlanner> bare = StraightLine(false);
+  std::unique_ptr<LocalPlanner> filtered = StraightLine(true);
+  EXPECT_LT(DriveAtBox(bare.get()), 0.2);  // drives into the box
+  // Never closer than the static margin (0.37), less a cell of scan error.
+  int filtered_calls = 0;
+  EXPECT_GE(DriveAtBox(filtered.get(), &filtered_calls), 0.36);
+  auto* f = dynamic_cast<SafetyFilteredPlanner*>(filtered.get());
+  ASSERT_NE(f, nullptr);
+  EXPECT_GT(f->interventions(), 0);
+  EXPECT_EQ(f->interventions(), filtered_calls);  // each reported as kFiltered
+  EXPECT_EQ(filtered->name(), "straight_line");  // the label is the planner's
+
+  // A clone carries on from the same state.
+  std::unique_ptr<LocalPlanner> copy = filtered->Clone();
+  EXPECT_EQ(dynamic_cast<SafetyFilteredPlanner*>(copy.get())->interventions(),
+            f->interventions());
+}
+
+TEST(SafetyFilterTest, BadConfigNamesTheField) {
+  proto::LocalPlannerConfig config;
+  config.mutable_straight_line();
+  config.mutable_safety()->set_horizon_s(-1.0);
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> planner =
+      CreateLocalPlanner(config, RobotModel{});
+  ASSERT_FALSE(planner.ok());
+  EXPECT_NE(planner.status().message().find("safety.horizon_s = -1"), std::string::npos)
+      << planner.status();
+  config.mutable_safety()->set_horizon_s(1.0);
+  config.mutable_safety()->add_speed_scales(1.5);
+  EXPECT_NE(CreateLocalPlanner(config, RobotModel{}).status().message().find("speed_scales"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace aio
