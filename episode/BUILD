@@ -14,6 +14,7 @@ cc_library(
         "//core:status_macros",
         "//perception:costmap",
         "//perception:static_scan_renderer",
+        "//planning/global:global_planner",
         "//planning/local:local_planner",
         "//planning/navigation:navigation_stack",
         "//planning/switch:world_lookahead",
@@ -65,6 +66,18 @@ cc_test(
     srcs = ["test/episode_metrics_test.cc"],
     deps = [
         ":episode_metrics",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "episode_loop_test",
+    srcs = ["test/episode_loop_test.cc"],
+    deps = [
+        ":episode_loop",
+        "//perception:costmap",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
         "//third_party:gtest_main",
     ],
 )

@@ -84,8 +84,25 @@ absl::StatusOr<std::unique_ptr<EpisodeLoop>> EpisodeLoop::Create(
                    MakeNavigation(spec, costmap));
   ASSIGN_OR_RETURN(std::unique_ptr<NavigationStack> scratch,
                    MakeNavigation(spec, costmap));
-  return std::unique_ptr<EpisodeLoop>(
+  std::unique_ptr<EpisodeLoop> loop(
       new EpisodeLoop(spec, map, costmap, std::move(nav), std::move(scratch)));
+  if (spec.timing().time_limit_path_factor() > 0.0) {
+    planning::GlobalPlannerConfig astar;
+    astar.mutable_astar();
+    ASSIGN_OR_RETURN(loop->shortest_path_, GlobalPlanner::Create(astar));
+  }
+  return loop;
+}
+
+double EpisodeLoop::EpisodeTimeLimit(const EpisodeLayout& layout) const {
+  const auto& timing = spec_.timing();
+  if (shortest_path_ == nullptr) return timing.episode_time_limit_s();
+  const GlobalPlanResult plan = shortest_path_->Plan(
+      *costmap_, layout.robot_start, Pose2{layout.goal.x(), layout.goal.y(), 0.0});
+  if (!plan.ok()) return timing.episode_time_limit_s();
+  return timing.time_limit_floor_s() + timing.time_limit_path_factor() *
+                                           PathLength(plan.path) /
+                                           spec_.robot().v_max_mps();
 }
 
 absl::StatusOr<EpisodeLayout> EpisodeLoop::SampleLayout(uint64_t seed) const {
@@ -105,7 +122,7 @@ absl::Status EpisodeLoop::Reset(const EpisodeLayout& layout, uint64_t seed,
   seed_ = seed;
   nav_->Reset(Pose2{layout.goal.x(), layout.goal.y(), 0.0},
               MixSeed(seed, kNavigationSalt));
-  tracker_.emplace(spec_, layout);
+  tracker_.emplace(spec_, layout, EpisodeTimeLimit(layout));
   for (LocalPlanner* p : planners) {
     p->Reset();
     p->Reseed(seed);

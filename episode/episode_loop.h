@@ -14,6 +14,8 @@
 //     being trained) is applied;
 //   then the world advances one control period and the EpisodeTracker
 //   decides the outcome (goal / collision / timeout, sim/episode.h).
+// The time limit is fixed (timing.episode_time_limit_s) or, with
+// timing.time_limit_path_factor, scaled per episode by the shortest path.
 //
 // Seeds: episode `seed` gives the layout (SampleEpisodeLayout(seed)), the
 // world's noise (World seed = seed) and localization noise (salted): the
@@ -36,6 +38,7 @@
 #include "absl/status/statusor.h"
 #include "episode/episode_metrics.h"
 #include "perception/costmap.h"
+#include "planning/global/global_planner.h"
 #include "planning/local/local_planner.h"
 #include "planning/navigation/navigation_stack.h"
 #include "planning/switch/world_lookahead.h"
@@ -83,6 +86,10 @@ class EpisodeLoop : public WorldLookahead {
 
   bool done() const { return tracker_->done(); }
   const EpisodeTracker& tracker() const { return *tracker_; }
+  // This episode's time limit: timing.episode_time_limit_s, or with
+  // timing.time_limit_path_factor > 0 the floor plus that factor times the
+  // shortest path's time at full speed.
+  double time_limit_s() const { return tracker_->time_limit_s(); }
   const World& world() const { return *world_; }
   const EpisodeLayout& layout() const { return layout_; }
   const NavigationStack& navigation() const { return *nav_; }
@@ -109,12 +116,15 @@ class EpisodeLoop : public WorldLookahead {
               const Costmap* costmap, std::unique_ptr<NavigationStack> nav,
               std::unique_ptr<NavigationStack> scratch_nav);
   void RecordDriver(absl::string_view driver);
+  double EpisodeTimeLimit(const EpisodeLayout& layout) const;
   absl::Status PrepareScratchWorld();
 
   proto::ExperimentSpec spec_;
   const WorldMap* map_;
   const Costmap* costmap_;
   std::unique_ptr<NavigationStack> nav_;
+  // A* for the path-scaled time limit; null when the limit is fixed.
+  std::unique_ptr<GlobalPlanner> shortest_path_;
   std::unique_ptr<World> world_;
   std::optional<EpisodeTracker> tracker_;
   EpisodeLayout layout_;

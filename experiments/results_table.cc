@@ -99,8 +99,8 @@ std::string FormatUsage(const UsageWeights& weights) {
 
 // Counts and sums over one (planner, map, agents) cell.
 struct CellTally {
-  int successes = 0, collision_free = 0, timeouts = 0, collisions = 0,
-      static_collisions = 0, switches = 0;
+  int successes = 0, clean_successes = 0, collision_free = 0, timeouts = 0,
+      collisions = 0, static_collisions = 0, switches = 0;
   double length = 0.0, time = 0.0, driven_s = 0.0;
   std::vector<double> p50, p95, it50;
   UsageWeights usage;
@@ -117,6 +117,7 @@ CellTally TallyCell(const std::vector<const EpisodeRow*>& group) {
     if (r->outcome == "timeout") ++t.timeouts;
     if (r->outcome == "success") {
       ++t.successes;
+      if (r->collisions == 0) ++t.clean_successes;
       t.length += r->path_length_m;
       t.time += r->travel_time_s;
     }
@@ -165,6 +166,8 @@ SummaryRow SummarizeCell(const std::vector<const EpisodeRow*>& group) {
   const double n = std::max(1, s.episodes);
   SetRate(t.successes, s.episodes, &s.success_rate, &s.success_lo,
           &s.success_hi);
+  SetRate(t.clean_successes, s.episodes, &s.clean_success_rate,
+          &s.clean_success_lo, &s.clean_success_hi);
   SetRate(t.collision_free, s.episodes, &s.collision_free_rate,
           &s.collision_free_lo, &s.collision_free_hi);
   SetRate(t.timeouts, s.episodes, &s.timeout_rate, &s.timeout_lo,
@@ -310,7 +313,8 @@ std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
 std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
   std::string out =
       "planner,map,agents,episodes,success_rate,success_rate_lo,"
-      "success_rate_hi,collision_free_rate,collision_free_rate_lo,"
+      "success_rate_hi,clean_success_rate,clean_success_rate_lo,"
+      "clean_success_rate_hi,collision_free_rate,collision_free_rate_lo,"
       "collision_free_rate_hi,collisions_per_episode,timeout_rate,"
       "timeout_rate_lo,timeout_rate_hi,path_length_m,travel_time_s,"
       "planner_ms_p50,planner_ms_p95,iteration_ms_p50,"
@@ -324,7 +328,8 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows) {
     absl::StrAppend(&out, Quote(s.planner), ",", Quote(s.map), ",", s.agents,
                     ",", s.episodes, ",", Num(s.success_rate), ",",
                     Num(s.success_lo), ",", Num(s.success_hi), ",",
-                    Num(s.collision_free_rate), ",", Num(s.collision_free_lo),
+                    Num(s.clean_success_rate), ",", Num(s.clean_success_lo), ",",
+                    Num(s.clean_success_hi), ",", Num(s.collision_free_rate), ",", Num(s.collision_free_lo),
                     ",", Num(s.collision_free_hi), ",",
                     Num(s.collisions_per_episode), ",", Num(s.timeout_rate),
                     ",", Num(s.timeout_lo), ",", Num(s.timeout_hi), ",");
@@ -460,7 +465,8 @@ struct TableColumn {
 };
 constexpr TableColumn kTableColumns[] = {
     {"planner", -18}, {"map", -20},   {"agents", 6},   {"eps", 5},
-    {"success", -19}, {"coll/ep", 8}, {"coll/min", 8}, {"timeout", 8},
+    {"success", -19}, {"clean", 5},   {"coll/ep", 8}, {"coll/min", 8},
+    {"timeout", 8},
     {"path_m", 8},    {"time_s", 8},  {"plan_p50", 9}, {"plan_p95", 9},
     {"switch/ep", 9}, {"usage", 0}};
 
@@ -485,6 +491,7 @@ std::string OwnRow(const SummaryRow& s) {
   return TableLine(
       {s.planner, s.map, absl::StrCat(s.agents), absl::StrCat(s.episodes),
        RateWithInterval(s.success_rate, {s.success_lo, s.success_hi}),
+       absl::StrFormat("%.3f", s.clean_success_rate),
        absl::StrFormat("%.3f", s.collisions_per_episode),
        absl::StrFormat("%.3f", s.collisions_per_minute),
        absl::StrFormat("%.3f", s.timeout_rate),
@@ -569,7 +576,7 @@ std::string ReferenceRow(const std::string& label,
     usage = absl::StrFormat("drl:%.2f", share_drl);
   }
   return TableLine({absl::StrCat("  ", label), "", f[1].empty() ? "map" : "",
-                    absl::StrCat(kReferenceEpisodes), success, f[4], per_minute,
+                    absl::StrCat(kReferenceEpisodes), success, "", f[4], per_minute,
                     "", f[6], f[5], f[7], "", "", usage});
 }
 

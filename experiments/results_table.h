@@ -80,6 +80,11 @@ struct SummaryRow {
   double success_rate = 0.0;
   double success_lo = 0.0;
   double success_hi = 1.0;
+  // Clean success: the goal reached with no collision on the way (differs
+  // from success when collisions do not end episodes).
+  double clean_success_rate = 0.0;
+  double clean_success_lo = 0.0;
+  double clean_success_hi = 1.0;
   double collision_free_rate = 0.0;
   double collision_free_lo = 0.0;
   double collision_free_hi = 1.0;

@@ -114,6 +114,8 @@ absl::Status ValidateExperimentSpec(const proto::ExperimentSpec& spec,
            "must be >= timing.physics_dt_s");
   }
   c.Positive("timing.episode_time_limit_s", t.episode_time_limit_s());
+  c.NonNegative("timing.time_limit_path_factor", t.time_limit_path_factor());
+  c.NonNegative("timing.time_limit_floor_s", t.time_limit_floor_s());
   c.Positive("episode.goal_radius_m", spec.episode().goal_radius_m());
   c.InRange("episode.collision_scan_range_m",
             spec.episode().collision_scan_range_m(), 0.0, l.range_max_m());

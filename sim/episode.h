@@ -2,9 +2,9 @@
 // Episode bookkeeping, fed once per control step: path length, collisions
 // and the outcome. Checked in this order each update: goal reached (robot
 // centre within episode.goal_radius_m of the goal) -> kSuccess; a new
-// collision when episode.collision_ends_episode -> kCollision; time >=
-// timing.episode_time_limit_s -> kTimeout. Once decided the outcome stays
-// and further updates are ignored.
+// collision when episode.collision_ends_episode -> kCollision; time >= the
+// time limit (timing.episode_time_limit_s unless given) -> kTimeout. Once
+// decided the outcome stays and further updates are ignored.
 
 #include "core/geometry.h"
 #include "proto/experiment_spec.pb.h"
@@ -22,6 +22,12 @@ class EpisodeTracker {
                  const Vec2& goal);
   EpisodeTracker(const proto::ExperimentSpec& spec, const EpisodeLayout& layout)
       : EpisodeTracker(spec, layout.robot_start, layout.goal) {}
+  // With this episode's own time limit (the spec's is ignored).
+  EpisodeTracker(const proto::ExperimentSpec& spec, const EpisodeLayout& layout,
+                 double time_limit_s)
+      : EpisodeTracker(spec, layout) {
+    time_limit_s_ = time_limit_s;
+  }
 
   // World-independent form: robot pose, episode time and the world's running
   // collision count after the step.
@@ -36,6 +42,7 @@ class EpisodeTracker {
   double path_length_m() const { return path_length_m_; }
   double time_s() const { return time_s_; }
   int steps() const { return steps_; }
+  double time_limit_s() const { return time_limit_s_; }
   double distance_to_goal_m() const {
     return (last_.position() - goal_).norm();
   }

@@ -54,6 +54,11 @@ absl::StatusOr<WorldMap> BuildFromSource(const proto::WorldSpec& spec,
       map.name = s.map_name;
       s.pedestrian_radius_m = spec.arena_scenario().pedestrian_radius_m();
       s.sample_start_goal = spec.arena_scenario().sample_start_goal();
+      if (spec.arena_scenario().has_force_factor_robot()) {
+        for (ArenaAgent& a : s.agents) {
+          a.force_factor_robot = spec.arena_scenario().force_factor_robot();
+        }
+      }
       ASSIGN_OR_RETURN(map.grid, LoadRosMap(s.map_yaml_path));
       map.scenario = std::move(s);
       return map;

@@ -21,6 +21,7 @@ cc_test(
     srcs = ["shipped_specs_test.cc"],
     data = [
         "//data:arena_eval",
+        "//data:stress",
         "//experiments:specs",
         "//experiments:sweeps",
     ],
@@ -85,3 +86,22 @@ sh_test(
 )
 
 exports_files(["testdata/kill_resume.textproto"])
+
+cc_test(
+    name = "stress_scenes_test",
+    srcs = ["stress_scenes_test.cc"],
+    data = [
+        "//data:stress",
+        "//experiments:specs",
+    ],
+    deps = [
+        "//perception:costmap",
+        "//planning/global:global_planner",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
+        "//sim:episode_layout",
+        "//sim:world_map",
+        "//third_party:gtest_main",
+    ],
+)

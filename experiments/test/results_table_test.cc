@@ -87,6 +87,8 @@ TEST(SummarizeTest, RatesAndMeansOverSuccessfulEpisodes) {
   EXPECT_EQ(s[0].planner, "dwa");
   EXPECT_EQ(s[0].episodes, 3);
   EXPECT_NEAR(s[0].success_rate, 2.0 / 3, 1e-12);
+  // The second success bumped into something twice: not clean.
+  EXPECT_NEAR(s[0].clean_success_rate, 1.0 / 3, 1e-12);
   EXPECT_NEAR(s[0].collision_free_rate, 1.0 / 3, 1e-12);
   EXPECT_NEAR(s[0].collisions_per_episode, 1.0, 1e-12);
   EXPECT_NEAR(s[0].timeout_rate, 1.0 / 3, 1e-12);
@@ -256,7 +258,8 @@ TEST(SummaryCsvTest, EveryRateHasItsWilsonInterval) {
   EXPECT_THAT(csv,
               ::testing::StartsWith(
                   "planner,map,agents,episodes,success_rate,success_rate_lo,"
-                  "success_rate_hi,collision_free_rate,collision_free_rate_lo,"
+                  "success_rate_hi,clean_success_rate,clean_success_rate_lo,"
+                  "clean_success_rate_hi,collision_free_rate,collision_free_rate_lo,"
                   "collision_free_rate_hi,collisions_per_episode,timeout_rate,"
                   "timeout_rate_lo,timeout_rate_hi,path_length_m,"));
   auto c = CsvRow(csv, 0);
@@ -265,6 +268,7 @@ TEST(SummaryCsvTest, EveryRateHasItsWilsonInterval) {
   EXPECT_EQ(c["success_rate"], "0.8000");
   EXPECT_EQ(c["success_rate_lo"], "0.4902");
   EXPECT_EQ(c["success_rate_hi"], "0.9433");
+  EXPECT_EQ(c["clean_success_rate"], "0.8000");  // no success collided
   EXPECT_EQ(c["collision_free_rate"], "0.9000");
   EXPECT_EQ(c["collision_free_rate_lo"], "0.5958");
   EXPECT_EQ(c["collision_free_rate_hi"], "0.9821");
@@ -377,7 +381,7 @@ TEST(SummaryTableTest, SwitchingPlannerShowsBothOriginalSwitches) {
   // The map-level rule row holds for any agent count; its agents say so.
   EXPECT_THAT(lines[3], ::testing::StartsWith("  (orig. rule)"));
   EXPECT_THAT(lines[3],
-              ::testing::HasSubstr(" map   100 0.960 [0.902,0.984]    0.040"));
+              ::testing::HasSubstr(" map   100 0.960 [0.902,0.984]          0.040"));
 }
 
 TEST(SummaryTableTest, OtherSwitchingPlannersShowThemToo) {
@@ -408,7 +412,7 @@ TEST(SummaryTableTest, ShippedReferenceHasMapLevelRuleRows) {
   const std::string table =
       FormatSummaryTable(SummarizeEpisodes({r}), text.str());
   EXPECT_THAT(table, ::testing::HasSubstr("(orig. rule)"));
-  EXPECT_THAT(table, ::testing::HasSubstr("1.000 [0.963,1.000]    0.000"));
+  EXPECT_THAT(table, ::testing::HasSubstr("1.000 [0.963,1.000]          0.000"));
   EXPECT_THAT(table, ::testing::HasSubstr("drl:0.77"));  // outdoor 20 learned
 }
 

@@ -1,0 +1,93 @@
+// EpisodeLoop's time limit: fixed, or scaled per episode by the shortest
+// path so that scenes of any size are judged alike.
+
+#include <memory>
+
+#include "episode/episode_loop.h"
+#include "gtest/gtest.h"
+#include "perception/costmap.h"
+#include "proto/spec_conversions.h"
+#include "proto/text_spec.h"
+
+namespace aio {
+namespace {
+
+// A 20 m x 6 m room with walls round it.
+WorldMap Room() {
+  WorldMap map;
+  map.name = "room";
+  OccupancyGrid& g = map.grid;
+  g.width = 200;
+  g.height = 60;
+  g.resolution_m = 0.1;
+  g.occupied.assign(g.width * g.height, 0);
+  for (int x = 0; x < g.width; ++x) {
+    g.occupied[g.Index(x, 0)] = g.occupied[g.Index(x, g.height - 1)] = 1;
+  }
+  for (int y = 0; y < g.height; ++y) {
+    g.occupied[g.Index(0, y)] = g.occupied[g.Index(g.width - 1, y)] = 1;
+  }
+  return map;
+}
+
+EpisodeLayout Route(double length_m) {
+  EpisodeLayout layout;
+  layout.robot_start = Pose2{1.5, 3.0, 0.0};
+  layout.goal = Vec2(1.5 + length_m, 3.0);
+  return layout;
+}
+
+double LimitFor(const std::string& timing, double route_m) {
+  proto::ExperimentSpec spec;
+  EXPECT_TRUE(ParseTextSpec("timing { " + timing + " } robot { v_max_mps: 0.5 }",
+                            "episode_loop_test", &spec)
+                  .ok());
+  ResolveSpecDefaults(&spec);
+  const WorldMap map = Room();
+  auto costmap = Costmap::Create(map.grid, spec.perception());
+  EXPECT_TRUE(costmap.ok());
+  auto loop = EpisodeLoop::Create(spec, &map, &*costmap);
+  EXPECT_TRUE(loop.ok()) << loop.status();
+  EXPECT_TRUE((*loop)->Reset(Route(route_m), 1).ok());
+  return (*loop)->time_limit_s();
+}
+
+TEST(EpisodeLoopTest, FixedTimeLimitByDefault) {
+  EXPECT_DOUBLE_EQ(LimitFor("episode_time_limit_s: 77", 5.0), 77.0);
+  EXPECT_DOUBLE_EQ(LimitFor("episode_time_limit_s: 77", 15.0), 77.0);
+}
+
+TEST(EpisodeLoopTest, PathScaledTimeLimitGrowsWithTheRoute) {
+  const std::string timing =
+      "episode_time_limit_s: 77 time_limit_path_factor: 2 time_limit_floor_s: 10";
+  // A straight free route: the A* path is the straight line (grid
+  // discretisation adds at most a few centimetres).
+  EXPECT_NEAR(LimitFor(timing, 5.0), 10.0 + 2.0 * 5.0 / 0.5, 0.5);
+  EXPECT_NEAR(LimitFor(timing, 15.0), 10.0 + 2.0 * 15.0 / 0.5, 0.5);
+}
+
+TEST(EpisodeLoopTest, TimeoutComesAtThePathScaledLimit) {
+  proto::ExperimentSpec spec;
+  ASSERT_TRUE(ParseTextSpec(
+      "timing { time_limit_path_factor: 0.1 time_limit_floor_s: 1 }",
+      "episode_loop_test", &spec).ok());
+  ResolveSpecDefaults(&spec);
+  const WorldMap map = Room();
+  auto costmap = Costmap::Create(map.grid, spec.perception());
+  ASSERT_TRUE(costmap.ok());
+  auto loop = EpisodeLoop::Create(spec, &map, &*costmap);
+  ASSERT_TRUE(loop.ok());
+  ASSERT_TRUE((*loop)->Reset(Route(6.0), 1).ok());
+  const double limit = (*loop)->time_limit_s();  // 1 + 0.1 * 6 / 0.3 = 3 s
+  EXPECT_NEAR(limit, 3.0, 0.1);
+  int steps = 0;
+  while (!(*loop)->done() && steps < 1000) {
+    (*loop)->Act(Twist{0.0, 0.0});  // standing still
+    ++steps;
+  }
+  EXPECT_EQ((*loop)->tracker().outcome(), EpisodeOutcome::kTimeout);
+  EXPECT_NEAR((*loop)->tracker().time_s(), limit, 0.11);
+}
+
+}  // namespace
+}  // namespace aio
