@@ -1,10 +1,25 @@
 package(default_visibility = ["//visibility:public"])
 
 cc_library(
+    name = "blockage_memory",
+    srcs = ["blockage_memory.cc"],
+    hdrs = ["blockage_memory.h"],
+    deps = [
+        "//core:geometry",
+        "//core:scan",
+        "//perception:costmap",
+        "//perception:perception_config_cc_proto",
+        "//planning/global:global_planner_config_cc_proto",
+        "//third_party:absl",
+    ],
+)
+
+cc_library(
     name = "navigation_stack",
     srcs = ["navigation_stack.cc"],
     hdrs = ["navigation_stack.h"],
     deps = [
+        ":blockage_memory",
         "//core:geometry",
         "//core:scan",
         "//core:status_macros",
@@ -17,5 +32,15 @@ cc_library(
         "//planning/global:global_planner_config_cc_proto",
         "//planning/local:local_planner",
         "//third_party:absl",
+    ],
+)
+
+cc_test(
+    name = "blockage_memory_test",
+    srcs = ["test/blockage_memory_test.cc"],
+    deps = [
+        ":blockage_memory",
+        "//planning/global:global_planner",
+        "//third_party:gtest_main",
     ],
 )

@@ -29,15 +29,21 @@ absl::StatusOr<std::unique_ptr<NavigationStack>> NavigationStack::Create(
   ASSIGN_OR_RETURN(Localizer localizer, Localizer::Create(perception, seed));
   ASSIGN_OR_RETURN(GlobalPlanScheduler scheduler,
                    GlobalPlanScheduler::Create(global_planner));
-  return std::unique_ptr<NavigationStack>(
-      new NavigationStack(costmap, std::move(renderer), std::move(dynamic),
-                          std::move(localizer), std::move(scheduler)));
+  std::optional<BlockageMemory> blockage;
+  if (global_planner.has_blockage()) {
+    RETURN_IF_ERROR(CheckBlockageConfig(global_planner.blockage()));
+    blockage.emplace(global_planner.blockage(), costmap, perception);
+  }
+  return std::unique_ptr<NavigationStack>(new NavigationStack(
+      costmap, std::move(renderer), std::move(dynamic), std::move(localizer),
+      std::move(scheduler), std::move(blockage)));
 }
 
 void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
   goal_ = goal;
   localizer_.Reseed(seed);
   scheduler_.Reset();
+  if (blockage_) blockage_->Reset(goal.position());
   frame_ = NavigationFrame();
 }
 
@@ -58,7 +64,9 @@ const NavigationFrame& NavigationStack::Update(
   f.perception_ms = MsSince(start);
 
   const int plans_before = scheduler_.num_plans();
-  scheduler_.Update(time_s, *costmap_, f.localized_pose, goal_);
+  if (blockage_) blockage_->Update(time_s, f.localized_pose, f.dynamic_scan);
+  scheduler_.Update(time_s, blockage_ ? blockage_->costmap() : *costmap_,
+                    f.localized_pose, goal_);
   f.replanned = scheduler_.num_plans() != plans_before;
   f.global_plan_ms = f.replanned ? scheduler_.last_result().plan_ms : 0.0;
   f.has_path = scheduler_.has_path();

@@ -3,7 +3,9 @@
 // evaluation runner and the training environments:
 //   true pose -> Localizer -> static scan (from the known map), dynamic scan
 //   (sensor vs static) -> global plan (replanned every replan_period_s) ->
-//   subgoal (look-ahead on the path) -> LocalPlanInput.
+//   subgoal (look-ahead on the path) -> LocalPlanInput. With
+//   global_planner.blockage the global planner plans on the static map plus
+//   the persistent blockages the dynamic scan has shown (blockage_memory.h).
 // No simulator here: callers pass the sensor scan, pose and velocity.
 //
 // Update() returns a frame whose LocalPlanInput points into this object; it
@@ -11,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -24,6 +27,7 @@
 #include "planning/global/global_plan_scheduler.h"
 #include "planning/global/global_planner_config.pb.h"
 #include "planning/local/local_planner.h"
+#include "planning/navigation/blockage_memory.h"
 
 namespace aio {
 
@@ -56,6 +60,7 @@ class NavigationStack {
   void CopyStateFrom(const NavigationStack& other) {
     localizer_ = other.localizer_;
     scheduler_.CopyStateFrom(other.scheduler_);
+    blockage_ = other.blockage_;
     goal_ = other.goal_;
   }
 
@@ -69,23 +74,30 @@ class NavigationStack {
   const NavigationFrame& frame() const { return frame_; }
   const Costmap& costmap() const { return *costmap_; }
   const GlobalPlanScheduler& scheduler() const { return scheduler_; }
+  // Persistent blockages learned this episode (null when not configured).
+  const BlockageMemory* blockage() const {
+    return blockage_ ? &*blockage_ : nullptr;
+  }
   const Pose2& goal() const { return goal_; }
 
  private:
   NavigationStack(const Costmap* costmap, StaticScanRenderer renderer,
                   DynamicScan dynamic, Localizer localizer,
-                  GlobalPlanScheduler scheduler)
+                  GlobalPlanScheduler scheduler,
+                  std::optional<BlockageMemory> blockage)
       : costmap_(costmap),
         renderer_(std::move(renderer)),
         dynamic_(std::move(dynamic)),
         localizer_(std::move(localizer)),
-        scheduler_(std::move(scheduler)) {}
+        scheduler_(std::move(scheduler)),
+        blockage_(std::move(blockage)) {}
 
   const Costmap* costmap_;
   StaticScanRenderer renderer_;
   DynamicScan dynamic_;
   Localizer localizer_;
   GlobalPlanScheduler scheduler_;
+  std::optional<BlockageMemory> blockage_;
   Pose2 goal_;
   Scan sensor_copy_;
   std::vector<DynamicObstacle> obstacles_;

@@ -1,0 +1,134 @@
+#include "planning/navigation/blockage_memory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+
+namespace aio {
+
+absl::Status CheckBlockageConfig(const planning::BlockageConfig& c) {
+  auto positive = [](const char* field, double v) {
+    return std::isfinite(v) && v > 0.0
+               ? absl::OkStatus()
+               : absl::InvalidArgumentError(absl::StrCat(
+                     "global_planner.blockage.", field, " = ", v, ": must be > 0"));
+  };
+  for (const auto& [field, v] :
+       {std::pair<const char*, double>{"cell_m", c.cell_m()},
+        {"persist_s", c.persist_s()},
+        {"gap_s", c.gap_s()},
+        {"forget_s", c.forget_s()}}) {
+    if (absl::Status s = positive(field, v); !s.ok()) return s;
+  }
+  if (!(c.inflate_m() >= 0.0) || !(c.min_wall_distance_m() >= 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "global_planner.blockage.inflate_m = ", c.inflate_m(), ", min_wall_distance_m = ",
+        c.min_wall_distance_m(), ": must be >= 0"));
+  }
+  if (!(c.goal_keep_clear_m() >= 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "global_planner.blockage.goal_keep_clear_m = ", c.goal_keep_clear_m(),
+        ": must be >= 0"));
+  }
+  return absl::OkStatus();
+}
+
+BlockageMemory::BlockageMemory(const planning::BlockageConfig& config,
+                               const Costmap* base,
+                               const perception::PerceptionConfig& perception)
+    : config_(config), base_(base), perception_(perception) {}
+
+void BlockageMemory::Reset(const Vec2& goal) {
+  goal_ = goal;
+  cells_.clear();
+  num_blocked_ = 0;
+  blocked_.reset();
+}
+
+bool BlockageMemory::Update(double time_s, const Pose2& pose,
+                            const Scan& dynamic_scan) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double cell = config_.cell_m();
+  for (int i = 0; i < dynamic_scan.size(); ++i) {
+    const double r = dynamic_scan.ranges[i];
+    if (!(r < dynamic_scan.range_max_m)) continue;
+    const double a = dynamic_scan.angle(i);
+    const double lx = r * std::cos(a), ly = r * std::sin(a);
+    const Vec2 p(pose.x + c * lx - s * ly, pose.y + s * lx + c * ly);
+    // Right at a wall: a return the known map nearly explains (localization
+    // error), not something standing there.
+    if (base_->DistanceAt(p.x(), p.y()) < config_.min_wall_distance_m()) continue;
+    const int cx = static_cast<int>(std::floor(p.x() / cell));
+    const int cy = static_cast<int>(std::floor(p.y() / cell));
+    Cell& k = cells_[Key(cx, cy)];
+    if (k.last_seen_s <= 0.0 || time_s - k.last_seen_s > config_.gap_s()) {
+      if (!k.blocked) k.first_seen_s = time_s;  // a new presence
+    }
+    k.last_seen_s = time_s;
+  }
+  bool changed = false;
+  for (auto it = cells_.begin(); it != cells_.end();) {
+    Cell& k = it->second;
+    const int cx = static_cast<int>(it->first >> 32);
+    const int cy = static_cast<int>(static_cast<int32_t>(it->first & 0xffffffff));
+    const Vec2 centre((cx + 0.5) * cell, (cy + 0.5) * cell);
+    if (k.blocked && time_s - k.last_seen_s > config_.forget_s()) {
+      it = cells_.erase(it);
+      changed = true;
+      continue;
+    }
+    if (!k.blocked && time_s - k.last_seen_s > config_.gap_s()) {
+      it = cells_.erase(it);  // the presence broke off
+      continue;
+    }
+    if (!k.blocked && time_s - k.first_seen_s >= config_.persist_s() &&
+        (centre - goal_).norm() > config_.goal_keep_clear_m()) {
+      k.blocked = true;
+      changed = true;
+    }
+    ++it;
+  }
+  if (changed) Rebuild();
+  return changed;
+}
+
+void BlockageMemory::Rebuild() {
+  OccupancyGrid grid = base_->grid();
+  const double cell = config_.cell_m();
+  num_blocked_ = 0;
+  for (const auto& [key, k] : cells_) {
+    if (!k.blocked) continue;
+    ++num_blocked_;
+    const int cx = static_cast<int>(key >> 32);
+    const int cy = static_cast<int>(static_cast<int32_t>(key & 0xffffffff));
+    // The cell grown by inflate_m: the returns lie on the near side of
+    // whoever stands there.
+    const double grow = config_.inflate_m();
+    const double wx0 = cx * cell - grow, wy0 = cy * cell - grow;
+    const double wx1 = (cx + 1) * cell + grow, wy1 = (cy + 1) * cell + grow;
+    int x0, y0, x1, y1;
+    grid.WorldToCell(wx0, wy0, &x0, &y0);
+    grid.WorldToCell(wx1, wy1, &x1, &y1);
+    for (int y = std::max(0, y0); y <= std::min(grid.height - 1, y1); ++y) {
+      for (int x = std::max(0, x0); x <= std::min(grid.width - 1, x1); ++x) {
+        const Vec2 c = grid.CellCenter(x, y);
+        const double dx = std::max({wx0 + grow - c.x(), 0.0, c.x() - (wx1 - grow)});
+        const double dy = std::max({wy0 + grow - c.y(), 0.0, c.y() - (wy1 - grow)});
+        if (dx * dx + dy * dy <= grow * grow) grid.occupied[grid.Index(x, y)] = 1;
+      }
+    }
+  }
+  if (num_blocked_ == 0) {
+    blocked_.reset();
+    return;
+  }
+  absl::StatusOr<Costmap> made = Costmap::Create(grid, perception_);
+  // The base grid and config made a costmap already; marking cells cannot
+  // make them invalid. Keep planning on the base if it ever does.
+  blocked_ = made.ok() ? std::make_shared<const Costmap>(*std::move(made)) : nullptr;
+}
+
+}  // namespace aio
