@@ -44,6 +44,7 @@ cc_test(
         ":episode_loop",
         ":oracle_switch",
         "//perception:costmap",
+        "//planning/local/test_support:planner_scene",
         "//planning/local:local_planner_registry",
         "//planning/local/dwa:dwa_planner",
         "//planning/local/straight_line:straight_line_planner",
@@ -76,6 +77,7 @@ cc_test(
     deps = [
         ":episode_loop",
         "//perception:costmap",
+        "//planning/local/test_support:planner_scene",
         "//proto:spec_conversions",
         "//proto:text_spec",
         "//third_party:gtest_main",

@@ -12,6 +12,7 @@
 #include "episode/oracle_switch.h"
 #include "gtest/gtest.h"
 #include "perception/costmap.h"
+#include "planning/local/test_support/planner_scene.h"
 #include "planning/local/local_planner_registry.h"
 #include "proto/spec_conversions.h"
 #include "proto/text_spec.h"
@@ -23,17 +24,7 @@ namespace {
 WorldMap Room() {
   WorldMap map;
   map.name = "room";
-  OccupancyGrid& g = map.grid;
-  g.width = 100;
-  g.height = 60;
-  g.resolution_m = 0.1;
-  g.occupied.assign(g.width * g.height, 0);
-  for (int x = 0; x < g.width; ++x) {
-    g.occupied[g.Index(x, 0)] = g.occupied[g.Index(x, g.height - 1)] = 1;
-  }
-  for (int y = 0; y < g.height; ++y) {
-    g.occupied[g.Index(0, y)] = g.occupied[g.Index(g.width - 1, y)] = 1;
-  }
+  map.grid = test_support::MakeEmptyGrid(100, 60, 0.1, /*walls_on_border=*/true);
   return map;
 }
 
