@@ -105,3 +105,22 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_test(
+    name = "stress_behaviour_test",
+    size = "medium",
+    srcs = ["stress_behaviour_test.cc"],
+    data = [
+        "//data:stress",
+        "//experiments:specs",
+    ],
+    deps = [
+        "//core:file_io",
+        "//experiments:experiment_runner",
+        "//experiments:results_table",
+        "//planning/local/teb:teb_planner",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)

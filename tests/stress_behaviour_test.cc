@@ -1,0 +1,86 @@
+// Behaviours the stress suite needs, each on its small scene of the suite
+// (data/stress/), end to end through RunExperiment with the stress spec's
+// rules (people at their own speed, collisions counted, path-scaled time
+// limit):
+//  - a 0.9 m door is passed by TEB with 0.1 m footprint clearance, and not
+//    with the shipped 0.3 m (two footprint clearances plus the footprint
+//    exceed the door);
+//  - a dead end that a standing person closes is left, and the goal
+//    reached the long way round, when the global planner learns
+//    persistent blockages; without it the robot waits until time runs out.
+
+#include <cstdlib>
+#include <string>
+
+#include "core/file_io.h"
+#include "experiments/experiment_runner.h"
+#include "experiments/results_table.h"
+#include "gtest/gtest.h"
+#include "proto/experiment_spec.pb.h"
+#include "proto/text_spec.h"
+
+namespace aio {
+namespace {
+
+// stress.textproto's rules on one scene with one planner.
+proto::ExperimentSpec Scene(const std::string& world, const std::string& planner) {
+  proto::ExperimentSpec spec;
+  const absl::Status read = ReadTextSpecFile("experiments/specs/stress.textproto", &spec);
+  EXPECT_TRUE(read.ok()) << read;
+  spec.clear_worlds();
+  spec.clear_planners();
+  EXPECT_TRUE(ParseTextSpec(world, "world", spec.add_worlds()).ok());
+  EXPECT_TRUE(ParseTextSpec(planner, "planner", spec.add_planners()).ok());
+  spec.set_episodes(2);
+  return spec;
+}
+
+// Successes of the run's episodes.
+int Successes(const proto::ExperimentSpec& spec, const std::string& name) {
+  RunOptions options;
+  options.out_dir = JoinPath(std::getenv("TEST_TMPDIR"), name);
+  options.threads = 2;
+  options.quiet = true;
+  options.print_summary = false;
+  const absl::Status run = RunExperiment(spec, options);
+  EXPECT_TRUE(run.ok()) << run;
+  auto text = ReadFileToString(JoinPath(options.out_dir, "episodes.csv"));
+  EXPECT_TRUE(text.ok());
+  auto rows = ParseEpisodesCsv(text.ok() ? *text : "", name);
+  EXPECT_TRUE(rows.ok());
+  int successes = 0;
+  for (const EpisodeRow& r : rows.ok() ? *rows : std::vector<EpisodeRow>{}) {
+    EXPECT_NE(r.outcome, "error") << r.note;
+    successes += r.outcome == "success" && r.collisions == 0;
+  }
+  return successes;
+}
+
+constexpr char kDoor[] = R"pb(
+  name: "door_090_avoid"
+  arena_scenario { json_path: "data/stress/scenarios/door_090.json" force_factor_robot: 2.0 }
+)pb";
+
+TEST(StressBehaviourTest, NarrowDoorPassedWithTheNarrowFootprintClearance) {
+  EXPECT_EQ(Successes(Scene(kDoor, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }"),
+                      "door_narrow"),
+            2);
+  EXPECT_EQ(Successes(Scene(kDoor, "teb {}"), "door_shipped"), 0);
+}
+
+constexpr char kDeadEnd[] = R"pb(
+  name: "dead_end"
+  arena_scenario { json_path: "data/stress/scenarios/dead_end.json" }
+)pb";
+
+TEST(StressBehaviourTest, DeadEndLeftWhenBlockagesAreLearned) {
+  proto::ExperimentSpec learning = Scene(kDeadEnd, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }");
+  ASSERT_TRUE(learning.global_planner().has_blockage());
+  EXPECT_EQ(Successes(learning, "dead_end_learning"), 2);
+  proto::ExperimentSpec blind = learning;
+  blind.mutable_global_planner()->clear_blockage();
+  EXPECT_EQ(Successes(blind, "dead_end_blind"), 0);
+}
+
+}  // namespace
+}  // namespace aio
