@@ -93,7 +93,8 @@ std::vector<std::string> RunnerTrajectory(const std::string& csv) {
 
 void ExpectSameEpisode(const std::string& planner, int steps_per_decision = 1,
                        const std::string& observation = "kind: SWITCH",
-                       const std::string& model_path = "") {
+                       const std::string& model_path = "",
+                       bool expect_filtered = false) {
   const learning::TrainSpec spec =
       Spec(planner, steps_per_decision, observation);
   auto env = NavEnv::Create(spec, 0);
@@ -131,6 +132,11 @@ void ExpectSameEpisode(const std::string& planner, int steps_per_decision = 1,
   }
   EXPECT_EQ(env_outcome, row.outcome);
   EXPECT_DOUBLE_EQ(env_path, row.path_length_m);
+  if (expect_filtered) {
+    // The filter changed commands in this episode, so a training that
+    // skipped it would have driven elsewhere.
+    EXPECT_NE(recording.trajectory_csv.find(",filtered,"), std::string::npos);
+  }
 }
 
 TEST(TrainingMatchesEvaluation, TebTrajectoryIsIdentical) {
@@ -148,6 +154,18 @@ TEST(TrainingMatchesEvaluation, LearnedSwitchTrajectoryIsIdentical) {
       "evasion { horizon_s: 5 } } } candidates { drl {} } }",
       5, "kind: SWITCH scan_beams: 90 include_velocity: true",
       "learning/models/aio/teb_drl/switch_policy.pb");
+}
+
+// With the safety filter behind the switching planner, training steps the
+// filter too: a switch trained so learns the world it is evaluated in.
+// (Wide margins, so that the filter acts in this short episode.)
+TEST(TrainingMatchesEvaluation, LearnedSwitchBehindTheSafetyFilterIsIdentical) {
+  ExpectSameEpisode(
+      "name: \"aio_learned_safe\" safety { min_clearance_m: 1.5 min_static_clearance_m: 1.0 } "
+      "aio { switch { learned {} } candidates { teb { "
+      "evasion { horizon_s: 5 } } } candidates { drl {} } }",
+      5, "kind: SWITCH scan_beams: 90 include_velocity: true",
+      "learning/models/aio/teb_drl/switch_policy.pb", /*expect_filtered=*/true);
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ cc_library(
         "//planning/local:local_planner_registry",
         "//planning/switch:commanded_switch",
         "//planning/switch:switch_observation",
+        "//planning/local/safety:safety_filter",
         "//planning/switch:switching_planner",
         "//sim:episode",
         "//sim:episode_layout",

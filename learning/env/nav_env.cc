@@ -10,6 +10,7 @@
 #include "learning/planners/rlca/safety_policy.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/switch/commanded_switch.h"
+#include "planning/local/safety/safety_filter.h"
 #include "planning/switch/switching_planner.h"
 #include "proto/spec_conversions.h"
 #include "sim/episode_layout.h"
@@ -181,8 +182,15 @@ absl::Status NavEnv::Init() {
     }
     auto commanded = std::make_unique<CommandedSwitch>(names, std::move(teacher));
     commanded_ = commanded.get();
-    ASSIGN_OR_RETURN(switching_, SwitchingPlanner::CreateWithSwitch(
-                                     aio, robot_, std::move(commanded)));
+    ASSIGN_OR_RETURN(std::unique_ptr<SwitchingPlanner> switching,
+                     SwitchingPlanner::CreateWithSwitch(aio, robot_, std::move(commanded)));
+    switching_ = switching.get();
+    if (aio.has_safety()) {
+      RETURN_IF_ERROR(CheckSafetyFilterConfig(aio.safety()));
+      driver_ = std::make_unique<SafetyFilteredPlanner>(std::move(switching), aio.safety());
+    } else {
+      driver_ = std::move(switching);
+    }
     action_.set_size(static_cast<int>(names.size()));
   }
   return absl::OkStatus();
@@ -218,7 +226,7 @@ absl::Status NavEnv::PlaceEpisode(uint64_t seed) {
     scheduler_->Update(0.0, *costmap_, layout->robot_start, goal);
     if (!scheduler_->has_path()) continue;
     std::vector<LocalPlanner*> planners;
-    if (switching_) planners.push_back(switching_.get());
+    if (driver_) planners.push_back(driver_.get());
     RETURN_IF_ERROR(loop_->Reset(*layout, s, planners));
     episode_seed_ = s;
     return absl::OkStatus();
@@ -291,7 +299,7 @@ ControlStep NavEnv::ControlOnce(const float* action) {
   }
   commanded_->set_choice(std::clamp(static_cast<int>(action[0]), 0,
                                      commanded_->num_candidates() - 1));
-  absl::StatusOr<ControlStep> step = loop_->Step(*switching_);
+  absl::StatusOr<ControlStep> step = loop_->Step(*driver_);
   if (!step.ok()) return loop_->Act(Twist());  // invalid input: stand still
   planner_ms_ += step->result.solve_ms;
   ++planner_calls_;

@@ -148,7 +148,11 @@ class NavEnv {
   std::optional<GlobalPlanScheduler> scheduler_;  // layouts' path check
   // DISCRETE_PLANNER: the switching planner the agent drives through, and
   // its switch (owned by it), whose choice is the agent's action.
-  std::unique_ptr<SwitchingPlanner> switching_;
+  // With `safety` on the switching planner's config, the loop steps the
+  // safety filter behind it (as the registry builds it for evaluation);
+  // driver_ owns what the loop steps, switching_ points into it.
+  std::unique_ptr<LocalPlanner> driver_;
+  SwitchingPlanner* switching_ = nullptr;
   CommandedSwitch* commanded_ = nullptr;
 
   // Per episode.
