@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Markdown tables of a stress run's summary.csv (experiments/specs/stress.textproto):
+one row per scene, one column per planner, each scene in its two modes
+(people ignoring the robot / avoiding it: worlds <scene> and <scene>_avoid).
+
+  python3 tools/stress_table.py results/stress/summary.csv            # clean success, for the README
+  python3 tools/stress_table.py results/stress/summary.csv --full     # success, clean, collisions, time
+
+Clean success = the goal reached with no collision on the way.
+"""
+import csv
+import sys
+
+
+def main():
+    path = sys.argv[1]
+    full = "--full" in sys.argv
+    rows = list(csv.DictReader(open(path)))
+    cell = {(r["planner"], r["map"]): r for r in rows}
+    planners = list(dict.fromkeys(r["planner"] for r in rows))
+    scenes = [m for m in dict.fromkeys(r["map"] for r in rows) if not m.endswith("_avoid")]
+    eps = sorted({int(r["episodes"]) for r in rows})
+    print(f"Episodes per cell: {eps[0]}" + (f"-{eps[-1]}" if len(eps) > 1 else "") + "\n")
+    if not full:
+        print("Clean success, people ignoring the robot / avoiding it:\n")
+        print("| scene | " + " | ".join(planners) + " |")
+        print("|---|" + "---|" * len(planners))
+        for s in scenes:
+            out = []
+            for p in planners:
+                a, b = cell.get((p, s)), cell.get((p, s + "_avoid"))
+                f = lambda r: "%.2f" % float(r["clean_success_rate"]) if r else "–"
+                out.append(f"{f(a)} / {f(b)}")
+            print(f"| {s} | " + " | ".join(out) + " |")
+        return 0
+    print("| scene | mode | planner | episodes | success | clean success (95%) | collisions/episode | time of successes (s) | timeouts |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for s in scenes:
+        for mode, m in (("ignoring", s), ("avoiding", s + "_avoid")):
+            for p in planners:
+                r = cell.get((p, m))
+                if not r:
+                    continue
+                print("| %s | %s | %s | %s | %.2f | %.2f (%.2f–%.2f) | %.2f | %.1f | %.2f |" % (
+                    s, mode, p, r["episodes"], float(r["success_rate"]), float(r["clean_success_rate"]),
+                    float(r["clean_success_rate_lo"]), float(r["clean_success_rate_hi"]),
+                    float(r["collisions_per_episode"]), float(r["travel_time_s"]), float(r["timeout_rate"])))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
