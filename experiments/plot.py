@@ -12,7 +12,9 @@ writes PNG and PDF into DIR/plots/. An evaluation run (summary.csv):
   metrics_over_agents.{png,pdf}  success rate (95% Wilson interval),
       collisions per episode, path length and time per control iteration
       over the pedestrian count, per map, with the original's published
-      numbers dashed (the paper's quantitative figure);
+      numbers dashed (the paper's quantitative figure); when every map has
+      one pedestrian count (the stress suite) also metrics_by_map.{png,pdf}:
+      clean success, success, collisions and time as bars per map;
   usage.{png,pdf}  pies of the planner-usage shares of every switching
       planner per cell (the paper's pie chart).
 A sweep (sweep.csv):
@@ -227,6 +229,48 @@ def plot_metrics(run, root, out_dir):
                  "original's published numbers (dashed)", fontsize=10)
     fig.tight_layout(rect=(0, 0, 1, 0.98))
     save(fig, out_dir, "metrics_over_agents")
+
+
+def plot_metrics_by_map(run, out_dir):
+    """Runs whose maps have one pedestrian count each (the stress suite):
+    grouped bars per map instead of curves over the pedestrian count."""
+    summary = read_csv(os.path.join(run, "summary.csv"))
+    maps = list(dict.fromkeys(r["map"] for r in summary))
+    planners = list(dict.fromkeys(r["planner"] for r in summary))
+    cell = {(r["planner"], r["map"]): r for r in summary}
+    metrics = (("clean_success_rate", "clean success (no collision; 95% interval)"),
+               ("success_rate", "success rate"),
+               ("collisions_per_episode", "collisions / episode"),
+               ("travel_time_s", "time of successful episodes (s)"))
+    width = 0.8 / max(1, len(planners))
+    fig, axes = plt.subplots(len(metrics), 1, figsize=(max(10, 0.9 * len(maps) * len(planners) / 4), 3.2 * len(metrics)),
+                             squeeze=False)
+    for i, (metric, label) in enumerate(metrics):
+        ax = axes[i][0]
+        for k, p in enumerate(planners):
+            xs, ys, lo, hi = [], [], [], []
+            for j, m in enumerate(maps):
+                r = cell.get((p, m))
+                if r is None or metric not in r or r[metric] == "":
+                    continue
+                xs.append(j + (k - (len(planners) - 1) / 2) * width)
+                ys.append(float(r[metric]))
+                if metric + "_lo" in r:
+                    lo.append(ys[-1] - float(r[metric + "_lo"]))
+                    hi.append(float(r[metric + "_hi"]) - ys[-1])
+            kw = dict(width=width, color=colour(p), label=p)
+            if lo:
+                ax.bar(xs, ys, yerr=[lo, hi], error_kw=dict(lw=0.6, capsize=1.5), **kw)
+            else:
+                ax.bar(xs, ys, **kw)
+        ax.set_title(label, fontsize=10)
+        ax.set_xticks(range(len(maps)))
+        ax.set_xticklabels(maps, rotation=35, ha="right", fontsize=8)
+        ax.grid(alpha=0.3, axis="y")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    fig.tight_layout()
+    save(fig, out_dir, "metrics_by_map")
 
 
 def usage_shares(text):
@@ -485,7 +529,13 @@ def main():
     print(f"plots of the {kind} -> {out_dir}")
     if kind == "run":
         plot_trajectories(run, root, out_dir)
+        summary = read_csv(os.path.join(run, "summary.csv"))
+        counts = {}
+        for r in summary:
+            counts.setdefault(r["map"], set()).add(r["agents"])
         plot_metrics(run, root, out_dir)
+        if all(len(c) == 1 for c in counts.values()) and len(counts) > 1:
+            plot_metrics_by_map(run, out_dir)  # e.g. the stress suite
         plot_usage(run, out_dir)
     elif kind == "sweep":
         plot_sweep(run, out_dir)

@@ -72,8 +72,8 @@ bool BlockageMemory::Update(double time_s, const Pose2& pose,
   bool changed = false;
   for (auto it = cells_.begin(); it != cells_.end();) {
     Cell& k = it->second;
-    const int cx = static_cast<int>(it->first >> 32);
-    const int cy = static_cast<int>(static_cast<int32_t>(it->first & 0xffffffff));
+    int cx, cy;
+    Unpack(it->first, &cx, &cy);
     const Vec2 centre((cx + 0.5) * cell, (cy + 0.5) * cell);
     if (k.blocked && time_s - k.last_seen_s > config_.forget_s()) {
       it = cells_.erase(it);
@@ -102,8 +102,8 @@ void BlockageMemory::Rebuild() {
   for (const auto& [key, k] : cells_) {
     if (!k.blocked) continue;
     ++num_blocked_;
-    const int cx = static_cast<int>(key >> 32);
-    const int cy = static_cast<int>(static_cast<int32_t>(key & 0xffffffff));
+    int cx, cy;
+    Unpack(key, &cx, &cy);
     // The cell grown by inflate_m: the returns lie on the near side of
     // whoever stands there.
     const double grow = config_.inflate_m();

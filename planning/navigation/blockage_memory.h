@@ -56,7 +56,14 @@ class BlockageMemory {
     double last_seen_s = 0.0;
     bool blocked = false;
   };
-  int64_t Key(int cx, int cy) const { return (static_cast<int64_t>(cx) << 32) ^ static_cast<uint32_t>(cy); }
+  // A cell's (cx, cy) packed into one key, and back.
+  static int64_t Key(int cx, int cy) {
+    return (static_cast<int64_t>(cx) << 32) | static_cast<uint32_t>(cy);
+  }
+  static void Unpack(int64_t key, int* cx, int* cy) {
+    *cx = static_cast<int>(key >> 32);
+    *cy = static_cast<int>(static_cast<int32_t>(key & 0xffffffff));
+  }
   void Rebuild();
 
   planning::BlockageConfig config_;

@@ -19,12 +19,7 @@ struct Disc {  // a pedestrian in the robot frame at the start of the rollout
   double radius;
 };
 
-Vec2 ToRobotFrame(const Pose2& pose, const Vec2& world) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const Vec2 d = world - Vec2(pose.x, pose.y);
-  return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
-}
-
+// A world-frame vector in the robot's frame (rotation only).
 Vec2 RotateToRobotFrame(const Pose2& pose, const Vec2& world) {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   return Vec2(c * world.x() + s * world.y(), -s * world.x() + c * world.y());
@@ -121,7 +116,7 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
   std::vector<Disc> discs;
   if (config.predict_obstacles()) {
     for (const DynamicObstacle& o : obstacles) {
-      discs.push_back({ToRobotFrame(pose, o.position),
+      discs.push_back({RotateToRobotFrame(pose, o.position - pose.position()),
                        RotateToRobotFrame(pose, o.velocity), o.radius});
     }
   }
@@ -140,14 +135,16 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
   std::vector<double> scales(config.speed_scales().begin(), config.speed_scales().end());
   if (scales.empty()) scales = {0.75, 0.5, 0.25, 0.0};
   std::sort(scales.rbegin(), scales.rend());
-  std::vector<Twist> tried;
+  // (command, its rollout's clearance) of every fallback looked at.
+  std::vector<std::pair<Twist, double>> tried;
   for (double s : scales) {
     // Slower along the same arc: the smallest change to what was planned.
     const Twist slower{s * command.v, command.w};
     double clearance = 0.0;
     if (admissible(slower, &clearance)) return {slower, true, clearance};
-    tried.push_back(slower);
+    tried.emplace_back(slower, clearance);
   }
+  const size_t scaled = tried.size();
   if (config.escape()) {
     // The command window: the admissible command nearest the planned one,
     // or (none admissible: someone walks into the robot) the one keeping
@@ -157,7 +154,8 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
     for (int i = 0; i < nv; ++i) {
       const double v = robot.v_min_mps + (robot.v_max_mps - robot.v_min_mps) * i / (nv - 1);
       for (int j = 0; j < nw; ++j) {
-        tried.push_back({v, -robot.w_max_radps + 2.0 * robot.w_max_radps * j / (nw - 1)});
+        const Twist c{v, -robot.w_max_radps + 2.0 * robot.w_max_radps * j / (nw - 1)};
+        tried.emplace_back(c, RolloutClearance(config, c, returns, discs));
       }
     }
   }
@@ -165,9 +163,10 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
   const double w_span = std::max(1e-9, 2.0 * robot.w_max_radps);
   SafetyDecision nearest{command, true, -kInf}, clearest{command, true, -kInf};
   double nearest_change = kInf;
-  for (const Twist& c : tried) {
-    double clearance = 0.0;
-    const bool ok = admissible(c, &clearance);
+  for (size_t k = 0; k < tried.size(); ++k) {
+    const auto& [c, clearance] = tried[k];
+    // The slower commands are known not admissible.
+    const bool ok = k >= scaled && clearance >= threshold;
     const double change = std::abs(c.v - command.v) / v_span + std::abs(c.w - command.w) / w_span;
     if (ok && change < nearest_change) {
       nearest_change = change;
