@@ -18,6 +18,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "core/file_io.h"
 #include "core/status_macros.h"
 #include "experiments/episode_runner.h"
@@ -131,6 +132,12 @@ absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
         absl::StrCat("--shard=", options.shard_index, "/", options.shard_count,
                      ": need 0 <= I < N"));
   }
+  if (options.replay_episode >= 0 &&
+      (options.replay_world < 0 || options.replay_world >= spec->worlds_size())) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--replay: world ", options.replay_world, " is not in ",
+        options.spec_source, " (it has worlds 0..", spec->worlds_size() - 1, ")"));
+  }
   std::vector<std::string> labels;
   for (const auto& pc : spec->planners()) {
     auto planner = CreateLocalPlanner(pc, RobotModelFromSpec(spec->robot()));
@@ -140,6 +147,12 @@ absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
                        "': ", planner.status().message()));
     }
     labels.push_back(LocalPlannerLabel(pc));
+  }
+  if (options.replay_episode >= 0 &&
+      std::find(labels.begin(), labels.end(), options.replay_planner) == labels.end()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--replay: no planner labelled '", options.replay_planner, "' in ",
+        options.spec_source, " (it has ", absl::StrJoin(labels, ", "), ")"));
   }
   return labels;
 }
@@ -151,6 +164,11 @@ std::vector<Job> PlanJobs(const proto::ExperimentSpec& spec,
                           const RunOptions& options,
                           const std::vector<std::string>& labels,
                           const std::set<std::tuple<std::string, int, int>>& done) {
+  if (options.replay_episode >= 0) {
+    const int p = static_cast<int>(
+        std::find(labels.begin(), labels.end(), options.replay_planner) - labels.begin());
+    return {{p, options.replay_world, options.replay_episode}};
+  }
   std::vector<int> episodes(spec.planners_size());
   for (int p = 0; p < spec.planners_size(); ++p) {
     const int own = spec.planners(p).episodes();
@@ -178,7 +196,8 @@ EpisodeRow RunJob(const proto::ExperimentSpec& spec, const RunOptions& options,
   const PreparedWorld& pw = worlds[job.world];
   EpisodeContext ctx{&spec, &pw.map, pw.costmap.get(), job.world, pw.agents};
   EpisodeRecording recording;
-  const bool record = job.episode < options.trajectories;
+  const bool record =
+      job.episode < options.trajectories || options.replay_episode >= 0;
   EpisodeRow row = RunEpisode(ctx, spec.planners(job.planner), job.episode,
                               EpisodeSeed(spec.seed(), job.world, job.episode),
                               record ? &recording : nullptr);
@@ -318,13 +337,22 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
   proto::ExperimentSpec spec = input_spec;
   ASSIGN_OR_RETURN(const std::vector<std::string> labels,
                    ResolveAndCheck(options, &spec));
+  if (options.replay_episode >= 0) {
+    for (const char* name : {"episodes.csv", "episodes.partial.csv"}) {
+      if (std::filesystem::exists(JoinPath(options.out_dir, name))) {
+        return absl::FailedPreconditionError(absl::StrCat(
+            "--replay would overwrite ", JoinPath(options.out_dir, name),
+            "; give the replay its own --out"));
+      }
+    }
+  }
   ASSIGN_OR_RETURN(const std::vector<PreparedWorld> worlds, PrepareWorlds(spec));
   RETURN_IF_ERROR(MakeDirs(options.out_dir));
   RETURN_IF_ERROR(WriteTextSpecFileAtomic(
       JoinPath(options.out_dir, "spec.textproto"), spec));
   RETURN_IF_ERROR(WriteFileAtomic(JoinPath(options.out_dir, "revision.txt"),
                                   options.revision + "\n"));
-  if (options.trajectories > 0) {
+  if (options.trajectories > 0 || options.replay_episode >= 0) {
     RETURN_IF_ERROR(MakeDirs(JoinPath(options.out_dir, "trajectories")));
   }
   std::vector<EpisodeRow> rows;

@@ -26,6 +26,12 @@ struct RunOptions {
   // Record per-step trajectories of the first N episodes of every
   // (planner, world) to <out_dir>/trajectories/ (0: none).
   int trajectories = 0;
+  // Replay: run only episode `replay_episode` of world `replay_world` for the
+  // planner labelled `replay_planner` (its seed as in the full run), and
+  // record its trajectory. Off while replay_episode < 0.
+  std::string replay_planner;
+  int replay_world = -1;
+  int replay_episode = -1;
   std::string revision;    // recorded in revision.txt
   std::string spec_source = "spec";  // file name used in error messages
 };

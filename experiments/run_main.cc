@@ -30,6 +30,10 @@ ABSL_FLAG(int, trajectories, 0,
           "record per-step trajectories of the first N episodes of every "
           "planner and world to OUT/trajectories/ (CSV)");
 ABSL_FLAG(std::string, shard, "0/1", "I/N: run only episodes with index % N == I");
+ABSL_FLAG(std::string, replay, "",
+          "PLANNER/WORLD/EPISODE: run that one episode (same seed as in the full "
+          "run) and record its trajectory, e.g. --replay=aio_rule/5/122; --out "
+          "defaults to results/<spec name>_replay/<planner>_w<world>_e<episode>");
 
 namespace {
 
@@ -66,6 +70,21 @@ int main(int argc, char** argv) {
     return Fail("--shard=" + absl::GetFlag(FLAGS_shard) + ": expected I/N, e.g. 0/4");
   }
   std::string out = absl::GetFlag(FLAGS_out);
+  if (const std::string replay = absl::GetFlag(FLAGS_replay); !replay.empty()) {
+    const std::vector<std::string> parts = absl::StrSplit(replay, '/');
+    if (parts.size() != 3 || parts[0].empty() ||
+        !absl::SimpleAtoi(parts[1], &options.replay_world) ||
+        !absl::SimpleAtoi(parts[2], &options.replay_episode) ||
+        options.replay_episode < 0) {
+      return Fail("--replay=" + replay +
+                  ": expected PLANNER/WORLD/EPISODE, e.g. aio_rule/5/122");
+    }
+    options.replay_planner = parts[0];
+    if (out.empty()) {
+      out = "results/" + spec.name() + "_replay/" + parts[0] + "_w" + parts[1] +
+            "_e" + parts[2];
+    }
+  }
   if (out.empty()) out = "results/" + spec.name();
   options.out_dir = aio::ResolveOutputPath(out);
   options.revision = aio::GitRevision();

@@ -2,6 +2,7 @@
 // folder, through the same RunExperiment the `run` binary calls.
 
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "absl/strings/numbers.h"
@@ -210,6 +211,55 @@ TEST(ExperimentEndToEndTest, RecordsTrajectoriesOfTheFirstEpisodes) {
   double radius = 0;
   ASSERT_TRUE(absl::SimpleAtod(a0[6], &radius));
   EXPECT_GT(radius, 0.0);
+}
+
+TEST(ExperimentEndToEndTest, ReplayRunsOneEpisodeAsInTheFullRun) {
+  RunOptions full;
+  full.out_dir = OutDir("replay_full");
+  full.quiet = true;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), full).ok());
+  RunOptions replay = full;
+  replay.out_dir = OutDir("replay_one");
+  replay.replay_planner = "straight_fast_turn";
+  replay.replay_world = 1;
+  replay.replay_episode = 2;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), replay).ok());
+  const std::vector<EpisodeRow> one = ReadRows(replay.out_dir);
+  ASSERT_EQ(one.size(), 1u);
+  bool found = false;
+  for (const EpisodeRow& r : ReadRows(full.out_dir)) {
+    if (r.planner != "straight_fast_turn" || r.world_index != 1 || r.episode != 2) continue;
+    found = true;
+    EXPECT_EQ(r.seed, one[0].seed);
+    EXPECT_EQ(r.outcome, one[0].outcome);
+    EXPECT_DOUBLE_EQ(r.path_length_m, one[0].path_length_m);
+  }
+  EXPECT_TRUE(found);
+  std::vector<std::string> recorded;
+  for (const auto& f : std::filesystem::directory_iterator(
+           JoinPath(replay.out_dir, "trajectories"))) {
+    recorded.push_back(f.path().filename().string());
+  }
+  EXPECT_EQ(recorded.size(), 2u);  // the episode's steps and its agents
+  for (const std::string& f : recorded) {
+    EXPECT_THAT(f, ::testing::StartsWith("straight_fast_turn_w1_")) << f;
+    EXPECT_THAT(f, ::testing::HasSubstr("_e002")) << f;
+  }
+  // A replay never overwrites a run's results; bad targets name what exists.
+  RunOptions over = replay;
+  over.out_dir = full.out_dir;
+  EXPECT_THAT(std::string(RunExperiment(SmallSpec(), over).message()),
+              ::testing::HasSubstr("would overwrite"));
+  RunOptions bad_planner = replay;
+  bad_planner.out_dir = OutDir("replay_bad");
+  bad_planner.replay_planner = "teb";
+  EXPECT_THAT(std::string(RunExperiment(SmallSpec(), bad_planner).message()),
+              ::testing::HasSubstr("straight_line, straight_fast_turn"));
+  RunOptions bad_world = bad_planner;
+  bad_world.replay_planner = "straight_line";
+  bad_world.replay_world = 2;
+  EXPECT_THAT(std::string(RunExperiment(SmallSpec(), bad_world).message()),
+              ::testing::HasSubstr("worlds 0..1"));
 }
 
 TEST(ExperimentEndToEndTest, BadPlannerConfigIsAnErrorBeforeRunning) {
