@@ -140,6 +140,7 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   row.travel_time_s = tracker.time_s();
   row.planner_usage = l.UsageString();
   row.switches = l.switches();
+  row.recoveries = l.navigation().num_recoveries();
   const EpisodeMetricValues m = l.metrics();
   row.curvature = m.curvature;
   row.roughness = m.roughness;

@@ -19,9 +19,11 @@
 namespace aio {
 namespace {
 
-constexpr int kEpisodeColumns = 34;
-// Logs written before the metric columns (26) and before `switches` (25);
-// their rows parse with unknown metrics and 0 switches.
+constexpr int kEpisodeColumns = 35;
+// Logs written before `recoveries` (34), before the metric columns (26) and
+// before `switches` (25); their rows parse with 0 recoveries, unknown
+// metrics and 0 switches.
+constexpr int kNoRecoveriesColumns = 34;
 constexpr int kNoMetricsColumns = 26;
 constexpr int kOldEpisodeColumns = 25;
 
@@ -274,7 +276,7 @@ std::string EpisodesCsvHeader() {
   for (const EpisodeMetricColumn& c : EpisodeMetricColumns()) {
     absl::StrAppend(&out, ",", c.name);
   }
-  return out + "\n";
+  return out + ",recoveries\n";
 }
 
 namespace {
@@ -301,7 +303,8 @@ std::string EpisodeCsvLine(const EpisodeRow& r) {
       ",", r.outcome == "success" ? 1 : 0, ",", r.collisions == 0 ? 1 : 0, ",",
       r.static_collisions, ",", NumOrEmpty(r.start_x_m), ",",
       NumOrEmpty(r.start_y_m), ",", NumOrEmpty(r.goal_x_m), ",",
-      NumOrEmpty(r.goal_y_m), ",", r.switches, MetricFields(r), "\n");
+      NumOrEmpty(r.goal_y_m), ",", r.switches, MetricFields(r), ",",
+      r.recoveries, "\n");
 }
 
 std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
@@ -404,6 +407,10 @@ absl::Status ParseEpisodeFields(const std::vector<std::string>& f,
       }
     }
   }
+  if (f.size() > kNoRecoveriesColumns &&
+      !absl::SimpleAtoi(f[kNoRecoveriesColumns], &r->recoveries)) {
+    return bad("recoveries");
+  }
   return absl::OkStatus();
 }
 
@@ -413,7 +420,8 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     const std::string& text, const std::string& source) {
   std::vector<EpisodeRow> rows;
   // A row has one of the layouts this code wrote over time (25: before
-  // `switches`, 26: before the metric columns, 34: now), and at least as many
+  // `switches`, 26: before the metric columns, 34: before `recoveries`, 35:
+  // now), and at least as many
   // columns as the file's header: an older log resumed by a newer version
   // gets longer rows appended, while a row shorter than its header is a line
   // torn before its end.
@@ -430,12 +438,13 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     }
     const std::string where = absl::StrCat(source, ":", line_no);
     const bool known = f.size() == kEpisodeColumns ||
+                       f.size() == kNoRecoveriesColumns ||
                        f.size() == kNoMetricsColumns ||
                        f.size() == kOldEpisodeColumns;
     if (!known || f.size() < header_columns) {
       return absl::InvalidArgumentError(absl::StrCat(
-          where, ": expected ", kEpisodeColumns, " columns (", kNoMetricsColumns,
-          " or ", kOldEpisodeColumns, " in older logs, not fewer than the header's ",
+          where, ": expected ", kEpisodeColumns, " columns (", kNoRecoveriesColumns,
+          ", ", kNoMetricsColumns, " or ", kOldEpisodeColumns, " in older logs, not fewer than the header's ",
           header_columns, "), got ", f.size()));
     }
     EpisodeRow r;

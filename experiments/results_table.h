@@ -57,6 +57,9 @@ struct EpisodeRow {
   double standstill_time_s = std::nan("");
   double min_pedestrian_distance_m = std::nan("");
   double personal_space_time_s = std::nan("");
+  // Times the navigation stack's stuck recovery closed a passage
+  // (global_planner.recovery; 0 without it and in older logs).
+  int recoveries = 0;
 };
 
 // The metric columns of episodes.csv and summary.csv, in order. A summary
@@ -130,8 +133,9 @@ std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows);
 std::string SummaryToCsv(const std::vector<SummaryRow>& rows);
 
 // Parses an episodes.csv written by EpisodesToCsv (or the partial log).
-// Rows of the 25 columns before `switches` are accepted (switches = 0) unless
-// the header has the `switches` column, so that old partial logs resume.
+// Rows of the 25 columns before `switches`, the 26 before the metrics and the
+// 34 before `recoveries` are accepted (missing values 0 / unknown) unless the
+// header has more columns, so that old partial logs resume.
 // InvalidArgument naming `source`, the line and the column on bad input.
 absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     const std::string& text, const std::string& source);

@@ -55,7 +55,8 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values("default", "arena_eval_teb", "arena_eval_mpc",
                     "arena_eval_dwa", "arena_eval_drl", "arena_eval_rlca",
                     "arena_eval_cadrl", "arena_aio_protocol", "arena_eval_aio",
-                    "arena_eval_aio_fast", "arena_eval_aio_learned", "soak",
+                    "arena_eval_aio_fast", "arena_eval_aio_learned",
+                    "arena_eval_aio_recovery", "soak",
                     "stress"));
 
 class ShippedTrainSpecTest : public testing::TestWithParam<std::string> {};

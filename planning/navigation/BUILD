@@ -44,3 +44,13 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_test(
+    name = "stuck_recovery_test",
+    srcs = ["test/stuck_recovery_test.cc"],
+    deps = [
+        ":navigation_stack",
+        "//planning/global:global_planner",
+        "//third_party:gtest_main",
+    ],
+)

@@ -38,18 +38,32 @@ absl::Status CheckBlockageConfig(const planning::BlockageConfig& c) {
 
 BlockageMemory::BlockageMemory(const planning::BlockageConfig& config,
                                const Costmap* base,
-                               const perception::PerceptionConfig& perception)
-    : config_(config), base_(base), perception_(perception) {}
+                               const perception::PerceptionConfig& perception,
+                               bool learn)
+    : config_(config), base_(base), perception_(perception), learn_(learn) {}
 
 void BlockageMemory::Reset(const Vec2& goal) {
   goal_ = goal;
   cells_.clear();
+  discs_.clear();
   num_blocked_ = 0;
   blocked_.reset();
 }
 
 bool BlockageMemory::Update(double time_s, const Pose2& pose,
                             const Scan& dynamic_scan) {
+  bool changed = false;
+  const auto expired = std::remove_if(discs_.begin(), discs_.end(), [&](const Disc& d) {
+    return time_s >= d.until_s;
+  });
+  if (expired != discs_.end()) {
+    discs_.erase(expired, discs_.end());
+    changed = true;
+  }
+  if (!learn_) {
+    if (changed) Rebuild();
+    return changed;
+  }
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   const double cell = config_.cell_m();
   for (int i = 0; i < dynamic_scan.size(); ++i) {
@@ -69,7 +83,6 @@ bool BlockageMemory::Update(double time_s, const Pose2& pose,
     }
     k.last_seen_s = time_s;
   }
-  bool changed = false;
   for (auto it = cells_.begin(); it != cells_.end();) {
     Cell& k = it->second;
     int cx, cy;
@@ -95,8 +108,34 @@ bool BlockageMemory::Update(double time_s, const Pose2& pose,
   return changed;
 }
 
+void BlockageMemory::AddDisc(const Vec2& centre, double radius_m, double until_s) {
+  discs_.push_back({centre, radius_m, until_s});
+  Rebuild();
+}
+
+void BlockageMemory::DropNewestDisc() {
+  if (discs_.empty()) return;
+  discs_.pop_back();
+  Rebuild();
+}
+
 void BlockageMemory::Rebuild() {
   OccupancyGrid grid = base_->grid();
+  for (const Disc& d : discs_) {
+    int cx, cy;  // the centre's own cell is closed whatever the resolution
+    grid.WorldToCell(d.centre.x(), d.centre.y(), &cx, &cy);
+    int x0, y0, x1, y1;
+    grid.WorldToCell(d.centre.x() - d.radius_m, d.centre.y() - d.radius_m, &x0, &y0);
+    grid.WorldToCell(d.centre.x() + d.radius_m, d.centre.y() + d.radius_m, &x1, &y1);
+    for (int y = std::max(0, y0); y <= std::min(grid.height - 1, y1); ++y) {
+      for (int x = std::max(0, x0); x <= std::min(grid.width - 1, x1); ++x) {
+        if ((grid.CellCenter(x, y) - d.centre).norm() <= d.radius_m ||
+            (x == cx && y == cy)) {
+          grid.occupied[grid.Index(x, y)] = 1;
+        }
+      }
+    }
+  }
   const double cell = config_.cell_m();
   num_blocked_ = 0;
   for (const auto& [key, k] : cells_) {
@@ -121,7 +160,7 @@ void BlockageMemory::Rebuild() {
       }
     }
   }
-  if (num_blocked_ == 0) {
+  if (num_blocked_ == 0 && discs_.empty()) {
     blocked_.reset();
     return;
   }

@@ -11,12 +11,16 @@
 // plannable); returns within min_wall_distance_m of a known obstacle are
 // ignored.
 //
+// Besides the learned cells it holds discs closed by the stuck recovery
+// (RecoveryConfig): each stays in the costmap until its expiry time.
+//
 // The blocked costmap is shared (immutable once made), so that copies of
 // the memory (look-ahead rollouts) are cheap.
 
 #include <cstdint>
 #include <memory>
 #include <unordered_map>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "core/geometry.h"
@@ -33,9 +37,10 @@ absl::Status CheckBlockageConfig(const planning::BlockageConfig& config);
 class BlockageMemory {
  public:
   // `base` is borrowed and must outlive the memory; `config` must have
-  // passed CheckBlockageConfig.
+  // passed CheckBlockageConfig. With learn false the scans are not learned
+  // from (only the recovery's discs block).
   BlockageMemory(const planning::BlockageConfig& config, const Costmap* base,
-                 const perception::PerceptionConfig& perception);
+                 const perception::PerceptionConfig& perception, bool learn = true);
 
   // New episode.
   void Reset(const Vec2& goal);
@@ -43,7 +48,14 @@ class BlockageMemory {
   // Feeds one dynamic scan (robot frame, beams beyond range_max mean "no
   // dynamic return") taken from `pose`. Returns true when the set of
   // blocked cells changed (the costmap was remade).
+  // Also expires the discs whose time has come.
   bool Update(double time_s, const Pose2& pose, const Scan& dynamic_scan);
+
+  // Closes a disc of `radius_m` round `centre` until sim time `until_s`.
+  void AddDisc(const Vec2& centre, double radius_m, double until_s);
+  // Opens the disc added last (no-op when there is none).
+  void DropNewestDisc();
+  int num_discs() const { return static_cast<int>(discs_.size()); }
 
   // The base costmap with the blocked cells occupied (the base itself while
   // none is blocked).
@@ -66,9 +78,17 @@ class BlockageMemory {
   }
   void Rebuild();
 
+  struct Disc {
+    Vec2 centre;
+    double radius_m;
+    double until_s;
+  };
+
   planning::BlockageConfig config_;
   const Costmap* base_;
   perception::PerceptionConfig perception_;
+  bool learn_;
+  std::vector<Disc> discs_;  // oldest first
   Vec2 goal_ = Vec2::Zero();
   std::unordered_map<int64_t, Cell> cells_;
   int num_blocked_ = 0;

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <utility>
 
+#include "absl/strings/str_cat.h"
 #include "core/status_macros.h"
 
 namespace aio {
@@ -15,6 +18,30 @@ double MsSince(std::chrono::steady_clock::time_point start) {
 }
 
 }  // namespace
+
+absl::Status CheckRecoveryConfig(const planning::RecoveryConfig& c) {
+  for (const auto& [field, v] : {std::pair<const char*, double>{"stuck_window_s", c.stuck_window_s()},
+                                 {"stuck_distance_m", c.stuck_distance_m()},
+                                 {"block_radius_m", c.block_radius_m()},
+                                 {"forget_s", c.forget_s()}}) {
+    if (!(std::isfinite(v) && v > 0.0)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("global_planner.recovery.", field, " = ", v, ": must be > 0"));
+    }
+  }
+  for (const auto& [field, v] : {std::pair<const char*, double>{"block_ahead_m", c.block_ahead_m()},
+                                 {"goal_keep_clear_m", c.goal_keep_clear_m()}}) {
+    if (!(std::isfinite(v) && v >= 0.0)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("global_planner.recovery.", field, " = ", v, ": must be >= 0"));
+    }
+  }
+  if (c.max_per_episode() < 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "global_planner.recovery.max_per_episode = ", c.max_per_episode(), ": must be >= 0"));
+  }
+  return absl::OkStatus();
+}
 
 absl::StatusOr<std::unique_ptr<NavigationStack>> NavigationStack::Create(
     const Costmap* costmap, const perception::PerceptionConfig& perception,
@@ -32,11 +59,26 @@ absl::StatusOr<std::unique_ptr<NavigationStack>> NavigationStack::Create(
   std::optional<BlockageMemory> blockage;
   if (global_planner.has_blockage()) {
     RETURN_IF_ERROR(CheckBlockageConfig(global_planner.blockage()));
-    blockage.emplace(global_planner.blockage(), costmap, perception);
+  }
+  std::optional<planning::RecoveryConfig> recovery;
+  std::optional<SubgoalSampler> ahead;
+  if (global_planner.has_recovery()) {
+    RETURN_IF_ERROR(CheckRecoveryConfig(global_planner.recovery()));
+    recovery = global_planner.recovery();
+    planning::GlobalPlannerConfig lookahead;
+    lookahead.set_subgoal_lookahead_m(recovery->block_ahead_m());
+    ASSIGN_OR_RETURN(SubgoalSampler sampler, SubgoalSampler::Create(lookahead));
+    ahead = sampler;
+  }
+  if (global_planner.has_blockage() || recovery) {
+    // Without `blockage` the memory only holds the recovery's discs.
+    blockage.emplace(global_planner.blockage(), costmap, perception,
+                     /*learn=*/global_planner.has_blockage());
   }
   return std::unique_ptr<NavigationStack>(new NavigationStack(
       costmap, std::move(renderer), std::move(dynamic), std::move(localizer),
-      std::move(scheduler), std::move(blockage)));
+      std::move(scheduler), std::move(blockage), std::move(recovery),
+      std::move(ahead)));
 }
 
 void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
@@ -44,7 +86,30 @@ void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
   localizer_.Reseed(seed);
   scheduler_.Reset();
   if (blockage_) blockage_->Reset(goal.position());
+  stuck_ = StuckWatch();
   frame_ = NavigationFrame();
+}
+
+void NavigationStack::WatchForStuck(double time_s, const Pose2& pose) {
+  const planning::RecoveryConfig& r = *recovery_;
+  StuckWatch& w = stuck_;
+  if (!w.started || time_s < w.anchor_s ||
+      (pose.position() - w.anchor).norm() > r.stuck_distance_m()) {
+    w.started = true;
+    w.anchor = pose.position();
+    w.anchor_s = time_s;
+    return;
+  }
+  if (time_s - w.anchor_s < r.stuck_window_s()) return;
+  w.anchor_s = time_s;  // the next window starts now
+  if (w.recoveries >= r.max_per_episode() || !scheduler_.has_path()) return;
+  const Vec2 goal = goal_.position();
+  if ((pose.position() - goal).norm() <= r.goal_keep_clear_m()) return;
+  const Vec2 ahead = ahead_->Sample(scheduler_.path(), pose, goal_).position();
+  if ((ahead - goal).norm() <= r.goal_keep_clear_m()) return;
+  blockage_->AddDisc(ahead, r.block_radius_m(), time_s + r.forget_s());
+  ++w.recoveries;
+  w.check_next_plan = true;
 }
 
 const NavigationFrame& NavigationStack::Update(
@@ -65,9 +130,16 @@ const NavigationFrame& NavigationStack::Update(
 
   const int plans_before = scheduler_.num_plans();
   if (blockage_) blockage_->Update(time_s, f.localized_pose, f.dynamic_scan);
+  if (recovery_) WatchForStuck(time_s, f.localized_pose);
   scheduler_.Update(time_s, blockage_ ? blockage_->costmap() : *costmap_,
                     f.localized_pose, goal_);
   f.replanned = scheduler_.num_plans() != plans_before;
+  if (f.replanned && stuck_.check_next_plan) {
+    stuck_.check_next_plan = false;
+    // The disc left no way to the goal: open it again (the old path stays
+    // until the next replan finds it again).
+    if (!scheduler_.last_result().ok()) blockage_->DropNewestDisc();
+  }
   f.global_plan_ms = f.replanned ? scheduler_.last_result().plan_ms : 0.0;
   f.has_path = scheduler_.has_path();
 

@@ -6,6 +6,9 @@
 //   subgoal (look-ahead on the path) -> LocalPlanInput. With
 //   global_planner.blockage the global planner plans on the static map plus
 //   the persistent blockages the dynamic scan has shown (blockage_memory.h).
+//   With global_planner.recovery a robot that has not moved
+//   stuck_distance_m in stuck_window_s closes the path just ahead of it for
+//   the global planner, which then plans round (RecoveryConfig).
 // No simulator here: callers pass the sensor scan, pose and velocity.
 //
 // Update() returns a frame whose LocalPlanInput points into this object; it
@@ -26,6 +29,7 @@
 #include "perception/static_scan_renderer.h"
 #include "planning/global/global_plan_scheduler.h"
 #include "planning/global/global_planner_config.pb.h"
+#include "planning/global/subgoal_sampler.h"
 #include "planning/local/local_planner.h"
 #include "planning/navigation/blockage_memory.h"
 
@@ -42,6 +46,9 @@ struct NavigationFrame {
   double perception_ms = 0.0;   // localization + static + dynamic scan
   LocalPlanInput input;
 };
+
+// Checks a RecoveryConfig; InvalidArgument names the field and value.
+absl::Status CheckRecoveryConfig(const planning::RecoveryConfig& config);
 
 class NavigationStack {
  public:
@@ -61,6 +68,7 @@ class NavigationStack {
     localizer_ = other.localizer_;
     scheduler_.CopyStateFrom(other.scheduler_);
     blockage_ = other.blockage_;
+    stuck_ = other.stuck_;
     goal_ = other.goal_;
   }
 
@@ -79,18 +87,34 @@ class NavigationStack {
     return blockage_ ? &*blockage_ : nullptr;
   }
   const Pose2& goal() const { return goal_; }
+  // Times this episode the stuck recovery closed a passage.
+  int num_recoveries() const { return stuck_.recoveries; }
 
  private:
   NavigationStack(const Costmap* costmap, StaticScanRenderer renderer,
                   DynamicScan dynamic, Localizer localizer,
                   GlobalPlanScheduler scheduler,
-                  std::optional<BlockageMemory> blockage)
+                  std::optional<BlockageMemory> blockage,
+                  std::optional<planning::RecoveryConfig> recovery,
+                  std::optional<SubgoalSampler> ahead)
       : costmap_(costmap),
         renderer_(std::move(renderer)),
         dynamic_(std::move(dynamic)),
         localizer_(std::move(localizer)),
         scheduler_(std::move(scheduler)),
-        blockage_(std::move(blockage)) {}
+        blockage_(std::move(blockage)),
+        recovery_(std::move(recovery)),
+        ahead_(std::move(ahead)) {}
+
+  // The stuck recovery's watch: where the robot was when the window began.
+  struct StuckWatch {
+    bool started = false;
+    Vec2 anchor = Vec2::Zero();
+    double anchor_s = 0.0;
+    int recoveries = 0;
+    bool check_next_plan = false;  // a disc was added: does a path remain?
+  };
+  void WatchForStuck(double time_s, const Pose2& pose);
 
   const Costmap* costmap_;
   StaticScanRenderer renderer_;
@@ -98,6 +122,9 @@ class NavigationStack {
   Localizer localizer_;
   GlobalPlanScheduler scheduler_;
   std::optional<BlockageMemory> blockage_;
+  std::optional<planning::RecoveryConfig> recovery_;
+  std::optional<SubgoalSampler> ahead_;  // block_ahead_m along the path
+  StuckWatch stuck_;
   Pose2 goal_;
   Scan sensor_copy_;
   std::vector<DynamicObstacle> obstacles_;
