@@ -7,10 +7,14 @@
 //    exceed the door);
 //  - a dead end that a standing person closes is left, and the goal
 //    reached the long way round, when the global planner learns
-//    persistent blockages; without it the robot waits until time runs out.
+//    persistent blockages; without it the robot waits until time runs out;
+//  - no zig-zag: down a 1.6 m corridor with two people coming head-on,
+//    TEB's heading changes at most 1 rad per metre driven (the shipped
+//    footprint clearance, which cannot pass, aside).
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "core/file_io.h"
 #include "experiments/experiment_runner.h"
@@ -35,8 +39,8 @@ proto::ExperimentSpec Scene(const std::string& world, const std::string& planner
   return spec;
 }
 
-// Successes of the run's episodes.
-int Successes(const proto::ExperimentSpec& spec, const std::string& name) {
+// The run's episodes.
+std::vector<EpisodeRow> RunScene(const proto::ExperimentSpec& spec, const std::string& name) {
   RunOptions options;
   options.out_dir = JoinPath(std::getenv("TEST_TMPDIR"), name);
   options.threads = 2;
@@ -48,8 +52,13 @@ int Successes(const proto::ExperimentSpec& spec, const std::string& name) {
   EXPECT_TRUE(text.ok());
   auto rows = ParseEpisodesCsv(text.ok() ? *text : "", name);
   EXPECT_TRUE(rows.ok());
+  return rows.ok() ? *rows : std::vector<EpisodeRow>{};
+}
+
+// Clean successes (goal, no collision) of the run's episodes.
+int Successes(const proto::ExperimentSpec& spec, const std::string& name) {
   int successes = 0;
-  for (const EpisodeRow& r : rows.ok() ? *rows : std::vector<EpisodeRow>{}) {
+  for (const EpisodeRow& r : RunScene(spec, name)) {
     EXPECT_NE(r.outcome, "error") << r.note;
     successes += r.outcome == "success" && r.collisions == 0;
   }
@@ -80,6 +89,24 @@ TEST(StressBehaviourTest, DeadEndLeftWhenBlockagesAreLearned) {
   proto::ExperimentSpec blind = learning;
   blind.mutable_global_planner()->clear_blockage();
   EXPECT_EQ(Successes(blind, "dead_end_blind"), 0);
+}
+
+constexpr char kCorridor[] = R"pb(
+  name: "corridor_160_avoid"
+  arena_scenario { json_path: "data/stress/scenarios/corridor_160.json" force_factor_robot: 2.0 }
+)pb";
+
+TEST(StressBehaviourTest, NoZigZagDownACorridorWithOncomingPeople) {
+  const std::vector<EpisodeRow> rows = RunScene(
+      Scene(kCorridor, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }"), "corridor");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const EpisodeRow& r : rows) {
+    EXPECT_EQ(r.outcome, "success") << r.episode;
+    EXPECT_EQ(r.collisions, 0) << r.episode;
+    // Measured 0.68 and 0.77 rad/m (episodes 0 and 1, 6b2a239); a planner
+    // weaving down the corridor makes 2 and more.
+    EXPECT_LT(r.angle_over_length_radpm, 1.0) << r.episode;
+  }
 }
 
 }  // namespace
