@@ -99,6 +99,7 @@ cc_test(
         "//learning/ppo:policy_model",
         "//learning/ppo:ppo_agent",
         "//proto:text_spec",
+        "//third_party:absl",
         "//third_party:gtest_main",
     ],
 )

@@ -217,6 +217,17 @@ absl::Status TrainRun::Resume() {
                           std::vector<int>(state_.curriculum_window().begin(),
                                            state_.curriculum_window().end()));
       wall_offset_ = state_.wall_time_s();
+      window_.last.clear();
+      const int kept = std::min({state_.window_outcomes_size(),
+                                 state_.window_returns_size(),
+                                 state_.window_steps_size()});
+      for (int k = 0; k < kept; ++k) {
+        EnvStepInfo i;
+        i.outcome = static_cast<EpisodeOutcome>(state_.window_outcomes(k));
+        i.episode_return = state_.window_returns(k);
+        i.episode_steps = state_.window_steps(k);
+        window_.Add(i);
+      }
       std::fprintf(stderr,
                    "[train] resumed from %s (update %lld, %lld steps)\n",
                    f.c_str(), static_cast<long long>(state_.updates()),
@@ -437,6 +448,7 @@ absl::StatusOr<EvalResult> TrainRun::Evaluate() {
                                spec_.eval_episodes(), r.success, r.collision,
                                r.timeout, r.mean_return, r.mean_steps);
   eval_csv_.flush();
+  state_.set_last_eval_update(state_.updates());
   if (stage > state_.best_eval_stage() ||
       (stage == state_.best_eval_stage() &&
        r.success > state_.best_eval_success())) {
@@ -472,6 +484,14 @@ absl::Status TrainRun::Checkpoint() {
   for (int w : curriculum_.window()) state_.add_curriculum_window(w);
   state_.clear_env_episode_counters();
   for (int64_t c : vec_->episode_counters()) state_.add_env_episode_counters(c);
+  state_.clear_window_outcomes();
+  state_.clear_window_returns();
+  state_.clear_window_steps();
+  for (const EnvStepInfo& i : window_.last) {
+    state_.add_window_outcomes(static_cast<int>(i.outcome));
+    state_.add_window_returns(i.episode_return);
+    state_.add_window_steps(i.episode_steps);
+  }
   state_.set_wall_time_s(wall_offset_ + Now() - start_time_);
   const std::string path =
       JoinPath(ckpt_dir_, absl::StrFormat("ckpt_%08d.ckpt", state_.updates()));
@@ -548,14 +568,24 @@ absl::Status TrainRun::Run() {
     ++this_run;
     WriteMetrics(st);
     Progress(false);
-    if (state_.updates() % spec_.checkpoint_every_updates() == 0)
-      RETURN_IF_ERROR(Checkpoint());
+    // The evaluation before the checkpoint, so that the checkpoint holds
+    // its outcome (best_policy.pb) and its eval.csv row is on disk.
     if (spec_.eval_every_updates() > 0 &&
         state_.updates() % spec_.eval_every_updates() == 0) {
       RETURN_IF_ERROR(Evaluate().status());
     }
+    if (state_.updates() % spec_.checkpoint_every_updates() == 0) {
+      RETURN_IF_ERROR(Checkpoint());
+      if (spec_.restart_episodes_at_checkpoint()) {
+        RETURN_IF_ERROR(vec_->ResetAll(curriculum_.stage()));
+      }
+    }
   }
-  if (spec_.eval_every_updates() > 0) RETURN_IF_ERROR(Evaluate().status());
+  // The final model's evaluation, unless this update has one already (its
+  // eval_every_updates turn, or a finished run resumed).
+  if (spec_.eval_every_updates() > 0 && state_.last_eval_update() != state_.updates()) {
+    RETURN_IF_ERROR(Evaluate().status());
+  }
   RETURN_IF_ERROR(Checkpoint());
   Progress(true);
   return absl::OkStatus();

@@ -12,9 +12,13 @@
 //
 // Resume: loads the newest readable checkpoint of <out>/checkpoints (a
 // corrupt newest one is reported and the previous one used), restores the
-// model, optimizer, normalizer, RNG, counters, per-env episode counters and
-// the curriculum; episodes that were in flight when the run was killed are
-// restarted. Errors: spec validation (InvalidArgument naming the field),
+// model, optimizer, normalizer, RNG, counters, per-env episode counters,
+// the curriculum and the window of recent episodes behind the metrics.
+// With restart_episodes_at_checkpoint (the default) every env starts a new
+// episode after each checkpoint, in the uninterrupted run as on resume, so
+// a killed and resumed run writes the same metrics.csv (timing columns
+// aside) on one thread; without it the episodes in flight at the kill are
+// restarted. A due evaluation runs before the checkpoint. Errors: spec validation (InvalidArgument naming the field),
 // checkpoint mismatches (FailedPrecondition naming what differs), I/O.
 
 #include <string>

@@ -75,12 +75,16 @@ sh_test(
         "$(location //experiments:sweep)",
         "tests/testdata/kill_resume.textproto",
         "tests/testdata/kill_resume_sweep.textproto",
+        "$(location //learning:train)",
+        "tests/testdata/kill_resume_train.textproto",
     ],
     data = [
         "testdata/kill_resume.textproto",
         "testdata/kill_resume_sweep.textproto",
+        "testdata/kill_resume_train.textproto",
         "//experiments:run",
         "//experiments:sweep",
+        "//learning:train",
     ],
     tags = ["exclusive"],
 )

@@ -1,19 +1,24 @@
 #!/usr/bin/env bash
-# Kill-and-resume: an evaluation and a sweep killed with SIGKILL at several
-# points (seeded delays) and resumed give the identical episodes.csv and
-# sweep.csv as an uninterrupted run, timing columns aside -- also when the
-# kill lands mid-row (emulated by cutting the partial log at a random byte).
+# Kill-and-resume: an evaluation, a sweep and a training run killed with
+# SIGKILL at several points (seeded delays) and resumed give the identical
+# episodes.csv, sweep.csv and metrics.csv / eval.csv as an uninterrupted
+# run, timing columns aside -- the evaluation also when the kill lands
+# mid-row (emulated by cutting the partial log at a random byte).
 set -euo pipefail
-run="$1"; sweep="$2"; spec="$3"; sweep_spec="$4"
+run="$1"; sweep="$2"; spec="$3"; sweep_spec="$4"; train="$5"; train_spec="$6"
 work="$TEST_TMPDIR"
 RANDOM=2026  # the delays and cut points are the same every run
 
-# Columns measured in wall-clock time differ between any two runs.
+# Columns measured in wall-clock time differ between any two runs (the
+# planners' milliseconds; training's wall, rollout, update, act, env and
+# planner CPU seconds and its steps per second).
 without_timing() {
   /usr/bin/python3 - "$1" <<'PY'
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1])))
-keep = [i for i, c in enumerate(rows[0]) if "_ms" not in c]
+wall = {"wall_s", "steps_per_s", "rollout_s", "update_s", "act_s", "env_s",
+        "planner_cpu_s"}
+keep = [i for i, c in enumerate(rows[0]) if "_ms" not in c and c not in wall]
 for r in sorted(rows[1:]):
     print(",".join(r[i] for i in keep))
 PY
@@ -62,3 +67,15 @@ done
 "$sweep" --sweep="$sweep_spec" --out="$work/sweep_killed" --threads=2 > /dev/null 2>&1
 diff <(without_timing "$work/sweep_whole/sweep.csv") <(without_timing "$work/sweep_killed/sweep.csv")
 echo "sweep: killed 4 times, resumed: identical sweep.csv"
+
+"$train" --spec="$train_spec" --out="$work/train_whole" > /dev/null 2>&1
+for k in 1 2 3; do
+  delay=$(awk -v r=$RANDOM 'BEGIN { printf "%.2f", 0.8 + 2.5 * r / 32767 }')
+  flag=""; [ -d "$work/train_killed" ] && flag="--resume"
+  kill_after "$delay" "$train" --spec="$train_spec" --out="$work/train_killed" $flag
+done
+"$train" --spec="$train_spec" --out="$work/train_killed" --resume > /dev/null 2>&1
+for f in metrics.csv eval.csv; do
+  diff <(without_timing "$work/train_whole/$f") <(without_timing "$work/train_killed/$f")
+done
+echo "training: killed 3 times, resumed: identical metrics.csv and eval.csv ($(($(wc -l < "$work/train_whole/metrics.csv") - 1)) updates)"

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
 #include "core/file_io.h"
 #include "gtest/gtest.h"
 #include "learning/ppo/policy_model.h"
@@ -135,6 +138,73 @@ TEST(TrainerTest, TrainsCheckpointsAndResumes) {
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_NE(s.message().find("network shape differs"), std::string::npos) << s;
+}
+
+// The rows of a metrics.csv without its wall-clock columns.
+std::vector<std::string> MetricsWithoutTiming(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names = absl::StrSplit(line, ',');
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = absl::StrSplit(line, ',');
+    std::string kept;
+    for (size_t k = 0; k < f.size() && k < names.size(); ++k) {
+      const std::string& n = names[k];
+      if (n == "wall_s" || n == "steps_per_s" || absl::EndsWith(n, "_s")) continue;
+      absl::StrAppend(&kept, n, "=", f[k], " ");
+    }
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+TEST(TrainerTest, KilledAndResumedRunWritesTheSameMetricsAsAnUninterruptedOne) {
+  learning::TrainSpec spec;
+  ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());
+  spec.set_threads(1);
+  spec.set_update_threads(1);
+  spec.set_checkpoint_every_updates(2);
+  spec.set_eval_every_updates(0);
+  // Episodes (3 s limit, 2 Hz decisions, 32 decisions per rollout) run
+  // across rollouts and checkpoints.
+  spec.mutable_world()->mutable_timing()->set_episode_time_limit_s(20);
+  const std::string tmp = std::getenv("TEST_TMPDIR");
+  TrainOptions whole;
+  whole.out_dir = tmp + "/whole";
+  whole.max_updates = 6;
+  whole.quiet = true;
+  ASSERT_TRUE(Train(spec, whole).ok());
+
+  TrainOptions killed = whole;
+  killed.out_dir = tmp + "/killed";
+  killed.max_updates = 4;
+  ASSERT_TRUE(Train(spec, killed).ok());
+  {
+    // Killed during update 5: its row written, half of 6's, no checkpoint.
+    std::ofstream m(killed.out_dir + "/metrics.csv", std::ios::app);
+    m << "5,640,9,1.0,100,0.1,0.2\n6,7";
+  }
+  std::filesystem::remove(killed.out_dir + "/checkpoints/ckpt_00000005.ckpt");
+  killed.resume = true;
+  killed.max_updates = 2;
+  ASSERT_TRUE(Train(spec, killed).ok());
+
+  const std::vector<std::string> a = MetricsWithoutTiming(whole.out_dir + "/metrics.csv");
+  const std::vector<std::string> b = MetricsWithoutTiming(killed.out_dir + "/metrics.csv");
+  ASSERT_EQ(a.size(), 6u);
+  ASSERT_EQ(b.size(), 6u);
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << "update " << k + 1;
+  // The resumed run's final model is the uninterrupted one's.
+  absl::StatusOr<learning::CheckpointHeader> ha =
+      ReadCheckpointHeader(whole.out_dir + "/checkpoints/ckpt_00000006.ckpt");
+  absl::StatusOr<learning::CheckpointHeader> hb =
+      ReadCheckpointHeader(killed.out_dir + "/checkpoints/ckpt_00000006.ckpt");
+  ASSERT_TRUE(ha.ok() && hb.ok());
+  EXPECT_EQ(ha->model(), hb->model());
+  EXPECT_EQ(ha->trainer().episodes(), hb->trainer().episodes());
+  EXPECT_EQ(ha->trainer().window_returns_size(), hb->trainer().window_returns_size());
 }
 
 TEST(TrainerTest, RejectsBadSpec) {
