@@ -4,14 +4,28 @@
 # (fuzz_driver.cc).   bazel run //tests/fuzz:spec_text_fuzz -- --seconds=600 experiments/specs
 package(default_visibility = ["//visibility:private"])
 
+# bazel build --config=fuzz: clang's libFuzzer brings main (fuzz_driver.cc
+# is left out) and links with -fsanitize=fuzzer.
+config_setting(
+    name = "libfuzzer",
+    define_values = {"fuzzing_engine": "libfuzzer"},
+)
+
 cc_library(
     name = "fuzz_driver",
     testonly = True,
-    srcs = [
-        "fuzz_driver.cc",
-        "fuzz_scratch.cc",
-    ],
+    srcs = select({
+        ":libfuzzer": ["fuzz_scratch.cc"],
+        "//conditions:default": [
+            "fuzz_driver.cc",
+            "fuzz_scratch.cc",
+        ],
+    }),
     hdrs = ["fuzz_driver.h"],
+    linkopts = select({
+        ":libfuzzer": ["-fsanitize=fuzzer"],
+        "//conditions:default": [],
+    }),
 )
 
 cc_binary(
