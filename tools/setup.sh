@@ -10,6 +10,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread libyaml-cpp-dev nlohmann-json3-dev
   libpng-dev libtbb-dev libstb-dev python3-matplotlib
   slurm-wlm munge
+  clang-14 libclang-rt-14-dev  # bazel --config=fuzz (tools/libfuzz.sh)
 )
 
 missing=()
