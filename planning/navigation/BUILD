@@ -35,11 +35,19 @@ cc_library(
     ],
 )
 
+cc_library(
+    name = "corridor_room",
+    testonly = True,
+    hdrs = ["test/corridor_room.h"],
+    deps = ["//core:occupancy_grid"],
+)
+
 cc_test(
     name = "blockage_memory_test",
     srcs = ["test/blockage_memory_test.cc"],
     deps = [
         ":blockage_memory",
+        ":corridor_room",
         "//planning/global:global_planner",
         "//third_party:gtest_main",
     ],
@@ -49,6 +57,7 @@ cc_test(
     name = "stuck_recovery_test",
     srcs = ["test/stuck_recovery_test.cc"],
     deps = [
+        ":corridor_room",
         ":navigation_stack",
         "//planning/global:global_planner",
         "//third_party:gtest_main",

@@ -4,30 +4,12 @@
 
 #include "gtest/gtest.h"
 #include "planning/global/global_planner.h"
+#include "planning/navigation/test/corridor_room.h"
 
 namespace aio {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// A 14 x 10 m room (0.1 m cells): a block in the middle leaves a 1.6 m
-// corridor at y 4.2-5.8 through it and a 2 m passage above it (y > 8).
-OccupancyGrid DeadEndRoom() {
-  OccupancyGrid g;
-  g.width = 140;
-  g.height = 100;
-  g.resolution_m = 0.1;
-  g.occupied.assign(g.width * g.height, 0);
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const double cx = (x + 0.5) * 0.1, cy = (y + 0.5) * 0.1;
-      const bool border = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
-      const bool block = cx >= 4.0 && cx <= 10.0 && (cy <= 4.2 || (cy >= 5.8 && cy <= 8.0));
-      g.occupied[g.Index(x, y)] = border || block;
-    }
-  }
-  return g;
-}
 
 // A dynamic scan from `pose` with one return: the near side of a disc of
 // radius 0.3 at `person` (every other beam beyond range_max).
@@ -50,7 +32,7 @@ Scan DynamicScanOf(const Pose2& pose, const Vec2& person) {
 class BlockageMemoryTest : public testing::Test {
  protected:
   void SetUp() override {
-    auto made = Costmap::Create(DeadEndRoom(), perception_);
+    auto made = Costmap::Create(CorridorRoom(), perception_);
     ASSERT_TRUE(made.ok()) << made.status();
     costmap_.emplace(*std::move(made));
     planning::GlobalPlannerConfig astar;

@@ -8,32 +8,12 @@
 #include "gtest/gtest.h"
 #include "planning/global/global_planner.h"
 #include "planning/navigation/navigation_stack.h"
+#include "planning/navigation/test/corridor_room.h"
 
 namespace aio {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// A 14 x 10 m room (0.1 m cells): a block in the middle leaves a 1.6 m
-// corridor at y 4.2-5.8 through it and, unless `closed_above`, a 2 m
-// passage above it (y > 8).
-OccupancyGrid Room(bool closed_above) {
-  OccupancyGrid g;
-  g.width = 140;
-  g.height = 100;
-  g.resolution_m = 0.1;
-  g.occupied.assign(g.width * g.height, 0);
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const double cx = (x + 0.5) * 0.1, cy = (y + 0.5) * 0.1;
-      const bool border = x == 0 || y == 0 || x == g.width - 1 || y == g.height - 1;
-      const double top = closed_above ? 10.0 : 8.0;
-      const bool block = cx >= 4.0 && cx <= 10.0 && (cy <= 4.2 || (cy >= 5.8 && cy <= top));
-      g.occupied[g.Index(x, y)] = border || block;
-    }
-  }
-  return g;
-}
 
 // A sensor scan that sees nothing (every beam beyond range).
 Scan EmptyScan() {
@@ -48,7 +28,7 @@ Scan EmptyScan() {
 class StuckRecoveryTest : public testing::Test {
  protected:
   void Make(bool closed_above, bool recovery) {
-    auto made = Costmap::Create(Room(closed_above), perception_);
+    auto made = Costmap::Create(CorridorRoom(closed_above), perception_);
     ASSERT_TRUE(made.ok()) << made.status();
     costmap_.emplace(*std::move(made));
     planning::GlobalPlannerConfig config;
