@@ -3,15 +3,19 @@
 interval) and collisions per episode per planner and cell, with the
 original's numbers (data/arena_eval/reference_results.csv) where they exist.
 
-  python3 tools/switch_table.py results/aio/summary.csv [planner ...]
+  python3 tools/switch_table.py results/aio/summary.csv [planner ...] [--digits=3]
+
+--digits: decimals of the success rates and their intervals (default 2).
 """
 import csv
 import sys
 
 
 def main():
-    summary = list(csv.DictReader(open(sys.argv[1])))
-    planners = sys.argv[2:] or list(dict.fromkeys(r["planner"] for r in summary))
+    args = [a for a in sys.argv[1:] if not a.startswith("--digits=")]
+    digits = next((int(a.split("=")[1]) for a in sys.argv[1:] if a.startswith("--digits=")), 2)
+    summary = list(csv.DictReader(open(args[0])))
+    planners = args[1:] or list(dict.fromkeys(r["planner"] for r in summary))
     ref = {}
     for r in csv.DictReader(open("data/arena_eval/reference_results.csv")):
         ref[(r["map"], r["agents"], r["planner"])] = r
@@ -31,8 +35,8 @@ def main():
                 if r is None:
                     out.append("")
                 elif metric == "success_rate":
-                    out.append(f"{float(r[metric]):.2f} ({float(r['success_rate_lo']):.2f}"
-                               f"–{float(r['success_rate_hi']):.2f}) [{r['episodes']}]")
+                    out.append(f"{float(r[metric]):.{digits}f} ({float(r['success_rate_lo']):.{digits}f}"
+                               f"–{float(r['success_rate_hi']):.{digits}f}) [{r['episodes']}]")
                 elif metric == "planner_usage":
                     out.append(r[metric].replace(";", " "))
                 else:
