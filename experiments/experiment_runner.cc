@@ -132,7 +132,7 @@ absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
         absl::StrCat("--shard=", options.shard_index, "/", options.shard_count,
                      ": need 0 <= I < N"));
   }
-  if (options.replay_episode >= 0 &&
+  if (options.replaying() &&
       (options.replay_world < 0 || options.replay_world >= spec->worlds_size())) {
     return absl::InvalidArgumentError(absl::StrCat(
         "--replay: world ", options.replay_world, " is not in ",
@@ -148,7 +148,7 @@ absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
     }
     labels.push_back(LocalPlannerLabel(pc));
   }
-  if (options.replay_episode >= 0 &&
+  if (options.replaying() &&
       std::find(labels.begin(), labels.end(), options.replay_planner) == labels.end()) {
     return absl::InvalidArgumentError(absl::StrCat(
         "--replay: no planner labelled '", options.replay_planner, "' in ",
@@ -164,7 +164,7 @@ std::vector<Job> PlanJobs(const proto::ExperimentSpec& spec,
                           const RunOptions& options,
                           const std::vector<std::string>& labels,
                           const std::set<std::tuple<std::string, int, int>>& done) {
-  if (options.replay_episode >= 0) {
+  if (options.replaying()) {
     const int p = static_cast<int>(
         std::find(labels.begin(), labels.end(), options.replay_planner) - labels.begin());
     return {{p, options.replay_world, options.replay_episode}};
@@ -197,7 +197,7 @@ EpisodeRow RunJob(const proto::ExperimentSpec& spec, const RunOptions& options,
   EpisodeContext ctx{&spec, &pw.map, pw.costmap.get(), job.world, pw.agents};
   EpisodeRecording recording;
   const bool record =
-      job.episode < options.trajectories || options.replay_episode >= 0;
+      job.episode < options.trajectories || options.replaying();
   EpisodeRow row = RunEpisode(ctx, spec.planners(job.planner), job.episode,
                               EpisodeSeed(spec.seed(), job.world, job.episode),
                               record ? &recording : nullptr);
@@ -337,7 +337,7 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
   proto::ExperimentSpec spec = input_spec;
   ASSIGN_OR_RETURN(const std::vector<std::string> labels,
                    ResolveAndCheck(options, &spec));
-  if (options.replay_episode >= 0) {
+  if (options.replaying()) {
     for (const char* name : {"episodes.csv", "episodes.partial.csv"}) {
       if (std::filesystem::exists(JoinPath(options.out_dir, name))) {
         return absl::FailedPreconditionError(absl::StrCat(
@@ -352,7 +352,7 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
       JoinPath(options.out_dir, "spec.textproto"), spec));
   RETURN_IF_ERROR(WriteFileAtomic(JoinPath(options.out_dir, "revision.txt"),
                                   options.revision + "\n"));
-  if (options.trajectories > 0 || options.replay_episode >= 0) {
+  if (options.trajectories > 0 || options.replaying()) {
     RETURN_IF_ERROR(MakeDirs(JoinPath(options.out_dir, "trajectories")));
   }
   std::vector<EpisodeRow> rows;

@@ -32,6 +32,7 @@ struct RunOptions {
   std::string replay_planner;
   int replay_world = -1;
   int replay_episode = -1;
+  bool replaying() const { return replay_episode >= 0; }
   std::string revision;    // recorded in revision.txt
   std::string spec_source = "spec";  // file name used in error messages
 };

@@ -58,6 +58,29 @@ struct EpisodeWindow {
     for (const auto& i : last) s += i.episode_steps;
     return last.empty() ? 0.0 : s / last.size();
   }
+  // What the rates and means need of each episode, into / from a checkpoint.
+  void SaveTo(learning::TrainerState* state) const {
+    state->clear_window_outcomes();
+    state->clear_window_returns();
+    state->clear_window_steps();
+    for (const EnvStepInfo& i : last) {
+      state->add_window_outcomes(static_cast<int>(i.outcome));
+      state->add_window_returns(i.episode_return);
+      state->add_window_steps(i.episode_steps);
+    }
+  }
+  void RestoreFrom(const learning::TrainerState& state) {
+    last.clear();
+    const int kept = std::min({state.window_outcomes_size(), state.window_returns_size(),
+                               state.window_steps_size()});
+    for (int k = 0; k < kept; ++k) {
+      EnvStepInfo i;
+      i.outcome = static_cast<EpisodeOutcome>(state.window_outcomes(k));
+      i.episode_return = state.window_returns(k);
+      i.episode_steps = state.window_steps(k);
+      Add(i);
+    }
+  }
 };
 
 struct EvalResult {
@@ -217,17 +240,7 @@ absl::Status TrainRun::Resume() {
                           std::vector<int>(state_.curriculum_window().begin(),
                                            state_.curriculum_window().end()));
       wall_offset_ = state_.wall_time_s();
-      window_.last.clear();
-      const int kept = std::min({state_.window_outcomes_size(),
-                                 state_.window_returns_size(),
-                                 state_.window_steps_size()});
-      for (int k = 0; k < kept; ++k) {
-        EnvStepInfo i;
-        i.outcome = static_cast<EpisodeOutcome>(state_.window_outcomes(k));
-        i.episode_return = state_.window_returns(k);
-        i.episode_steps = state_.window_steps(k);
-        window_.Add(i);
-      }
+      window_.RestoreFrom(state_);
       std::fprintf(stderr,
                    "[train] resumed from %s (update %lld, %lld steps)\n",
                    f.c_str(), static_cast<long long>(state_.updates()),
@@ -484,14 +497,7 @@ absl::Status TrainRun::Checkpoint() {
   for (int w : curriculum_.window()) state_.add_curriculum_window(w);
   state_.clear_env_episode_counters();
   for (int64_t c : vec_->episode_counters()) state_.add_env_episode_counters(c);
-  state_.clear_window_outcomes();
-  state_.clear_window_returns();
-  state_.clear_window_steps();
-  for (const EnvStepInfo& i : window_.last) {
-    state_.add_window_outcomes(static_cast<int>(i.outcome));
-    state_.add_window_returns(i.episode_return);
-    state_.add_window_steps(i.episode_steps);
-  }
+  window_.SaveTo(&state_);
   state_.set_wall_time_s(wall_offset_ + Now() - start_time_);
   const std::string path =
       JoinPath(ckpt_dir_, absl::StrFormat("ckpt_%08d.ckpt", state_.updates()));
