@@ -148,6 +148,13 @@ absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
     }
     labels.push_back(LocalPlannerLabel(pc));
   }
+  for (const std::string& name : options.planners) {
+    if (std::find(labels.begin(), labels.end(), name) == labels.end()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--planners: no planner labelled '", name, "' in ", options.spec_source,
+          " (it has ", absl::StrJoin(labels, ", "), ")"));
+    }
+  }
   if (options.replaying() &&
       std::find(labels.begin(), labels.end(), options.replay_planner) == labels.end()) {
     return absl::InvalidArgumentError(absl::StrCat(
@@ -159,7 +166,7 @@ absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
 
 // Plan: the episodes of this shard not done yet, episode-major so that a
 // partial run covers all planners evenly. A planner runs --episodes, else
-// its own `episodes`, else the spec's.
+// its own `episodes`, else the spec's; none when --planners leaves it out.
 std::vector<Job> PlanJobs(const proto::ExperimentSpec& spec,
                           const RunOptions& options,
                           const std::vector<std::string>& labels,
@@ -171,6 +178,11 @@ std::vector<Job> PlanJobs(const proto::ExperimentSpec& spec,
   }
   std::vector<int> episodes(spec.planners_size());
   for (int p = 0; p < spec.planners_size(); ++p) {
+    if (!options.planners.empty() &&
+        std::find(options.planners.begin(), options.planners.end(), labels[p]) ==
+            options.planners.end()) {
+      continue;  // not selected: 0 episodes
+    }
     const int own = spec.planners(p).episodes();
     episodes[p] = options.episodes > 0 ? options.episodes
                                        : (own > 0 ? own : spec.episodes());

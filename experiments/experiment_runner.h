@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "proto/experiment_spec.pb.h"
@@ -33,6 +34,10 @@ struct RunOptions {
   int replay_world = -1;
   int replay_episode = -1;
   bool replaying() const { return replay_episode >= 0; }
+  // Run only the planners with these labels (empty: all). Rows of other
+  // planners already in the partial log are kept on --resume, so the rows
+  // of one spec can be run in turn into one results folder.
+  std::vector<std::string> planners;
   std::string revision;    // recorded in revision.txt
   std::string spec_source = "spec";  // file name used in error messages
 };

@@ -1,5 +1,5 @@
 // bazel run //experiments:run -- --spec=FILE --out=DIR [--threads=N]
-//     [--episodes=N] [--resume] [--shard=I/N]
+//     [--episodes=N] [--resume] [--shard=I/N] [--planners=NAME,...]
 // Runs the episodes a spec names and writes DIR/{spec.textproto,
 // revision.txt, episodes.csv, summary.csv}. See README.md.
 
@@ -35,6 +35,10 @@ ABSL_FLAG(std::string, replay, "",
           "run) and record its trajectory, e.g. --replay=aio_rule/5/122; --out "
           "defaults to results/<spec name>_replay/<planner>_w<world>_e<episode>");
 
+ABSL_FLAG(std::string, planners, "",
+          "NAME,NAME: run only these planner rows of the spec (default all); "
+          "with --resume, rows of the others already in OUT are kept");
+
 namespace {
 
 int Fail(const std::string& message) {
@@ -68,6 +72,9 @@ int main(int argc, char** argv) {
   if (shard.size() != 2 || !absl::SimpleAtoi(shard[0], &options.shard_index) ||
       !absl::SimpleAtoi(shard[1], &options.shard_count)) {
     return Fail("--shard=" + absl::GetFlag(FLAGS_shard) + ": expected I/N, e.g. 0/4");
+  }
+  if (const std::string names = absl::GetFlag(FLAGS_planners); !names.empty()) {
+    options.planners = absl::StrSplit(names, ',', absl::SkipEmpty());
   }
   std::string out = absl::GetFlag(FLAGS_out);
   if (const std::string replay = absl::GetFlag(FLAGS_replay); !replay.empty()) {

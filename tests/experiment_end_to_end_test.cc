@@ -262,6 +262,40 @@ TEST(ExperimentEndToEndTest, ReplayRunsOneEpisodeAsInTheFullRun) {
               ::testing::HasSubstr("worlds 0..1"));
 }
 
+TEST(ExperimentEndToEndTest, PlannersOptionRunsTheNamedRowsInTurn) {
+  RunOptions full;
+  full.out_dir = OutDir("planners_full");
+  full.quiet = true;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), full).ok());
+  RunOptions second = full;
+  second.out_dir = OutDir("planners_turn");
+  second.planners = {"straight_fast_turn"};
+  ASSERT_TRUE(RunExperiment(SmallSpec(), second).ok());
+  const std::vector<EpisodeRow> only = ReadRows(second.out_dir);
+  ASSERT_EQ(only.size(), 6u);  // 2 worlds x 3 episodes of the one planner
+  for (const EpisodeRow& r : only) EXPECT_EQ(r.planner, "straight_fast_turn");
+  // The other row into the same folder: the whole spec's results, as one run.
+  RunOptions first = second;
+  first.planners = {"straight_line"};
+  first.resume = true;
+  ASSERT_TRUE(RunExperiment(SmallSpec(), first).ok());
+  const std::vector<EpisodeRow> both = ReadRows(second.out_dir);
+  const std::vector<EpisodeRow> fresh = ReadRows(full.out_dir);
+  ASSERT_EQ(both.size(), fresh.size());
+  for (size_t i = 0; i < fresh.size(); ++i) {
+    EXPECT_EQ(both[i].planner, fresh[i].planner) << i;
+    EXPECT_EQ(both[i].seed, fresh[i].seed) << i;
+    EXPECT_EQ(both[i].outcome, fresh[i].outcome) << i;
+    EXPECT_DOUBLE_EQ(both[i].path_length_m, fresh[i].path_length_m) << i;
+  }
+  RunOptions bad = full;
+  bad.out_dir = OutDir("planners_bad");
+  bad.planners = {"straight_line", "dwa"};
+  EXPECT_THAT(std::string(RunExperiment(SmallSpec(), bad).message()),
+              ::testing::HasSubstr("no planner labelled 'dwa' in spec (it has "
+                                   "straight_line, straight_fast_turn)"));
+}
+
 TEST(ExperimentEndToEndTest, BadPlannerConfigIsAnErrorBeforeRunning) {
   proto::ExperimentSpec spec = SmallSpec();
   spec.mutable_planners(0)->mutable_straight_line()->set_heading_gain(-1);
