@@ -17,8 +17,12 @@ cc_library(
     name = "learned_switch",
     srcs = ["learned_switch.cc"],
     hdrs = ["learned_switch.h"],
-    # The shipped model, so that `learned {}` works with the default path.
-    data = ["//learning/models/aio:teb_drl"],
+    # The shipped models, so that `learned {}` works with the default path
+    # and the specs that name the other one load it.
+    data = [
+        "//learning/models/aio:teb_drl",
+        "//learning/models/aio:teb_drl_safe",
+    ],
     alwayslink = True,
     deps = [
         "//learning/env:agent_io",

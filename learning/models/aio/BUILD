@@ -9,6 +9,14 @@ filegroup(
     srcs = ["teb_drl/switch_policy.pb"],
 )
 
+# TEB + DRL trained behind the safety filter and the stuck recovery
+# (experiments/specs/train_aio_safe.textproto): `planners { safety {} aio {
+# switch { learned { model_path: "learning/models/aio/teb_drl_safe/switch_policy.pb" } } ... } }`.
+filegroup(
+    name = "teb_drl_safe",
+    srcs = ["teb_drl_safe/switch_policy.pb"],
+)
+
 exports_files(glob([
     "*/train_spec.textproto",
     "*/metrics.csv",
