@@ -49,6 +49,7 @@ cc_test(
     data = [
         "//data:arena_eval",
         "//learning/models/aio:teb_drl",
+        "//learning/models/aio:teb_drl_safe",
         "//learning/models/drl:drl_policy",
     ],
     deps = [

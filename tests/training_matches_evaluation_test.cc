@@ -168,5 +168,16 @@ TEST(TrainingMatchesEvaluation, LearnedSwitchBehindTheSafetyFilterIsIdentical) {
       "learning/models/aio/teb_drl/switch_policy.pb", /*expect_filtered=*/true);
 }
 
+// The switch shipped trained behind the filter, deployed as the evaluation
+// runs it (the filter's defaults).
+TEST(TrainingMatchesEvaluation, SwitchTrainedBehindTheFilterIsIdentical) {
+  ExpectSameEpisode(
+      "name: \"aio_learned_safe\" safety {} aio { switch { learned { model_path: "
+      "\"learning/models/aio/teb_drl_safe/switch_policy.pb\" } } candidates { teb { "
+      "evasion { horizon_s: 5 } } } candidates { drl {} } }",
+      5, "kind: SWITCH scan_beams: 90 include_velocity: true",
+      "learning/models/aio/teb_drl_safe/switch_policy.pb");
+}
+
 }  // namespace
 }  // namespace aio
