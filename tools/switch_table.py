@@ -3,17 +3,22 @@
 interval) and collisions per episode per planner and cell, with the
 original's numbers (data/arena_eval/reference_results.csv) where they exist.
 
-  python3 tools/switch_table.py results/aio/summary.csv [planner ...] [--digits=3]
+  python3 tools/switch_table.py results/aio/summary.csv [planner ...] [--digits=3] [--orig=aio_learned,aio_rule]
 
 --digits: decimals of the success rates and their intervals (default 2).
+--orig: the original's planners to show beside ours (default its learned
+and rule switches; any of aio_learned, aio_rule, teb, mpc, dwa, drl, rlca).
 """
 import csv
 import sys
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--digits=")]
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
     digits = next((int(a.split("=")[1]) for a in sys.argv[1:] if a.startswith("--digits=")), 2)
+    orig = next((a.split("=")[1].split(",") for a in sys.argv[1:] if a.startswith("--orig=")),
+                ["aio_learned", "aio_rule"])
+    names = {"aio_learned": "learned", "aio_rule": "rule"}
     summary = list(csv.DictReader(open(args[0])))
     planners = args[1:] or list(dict.fromkeys(r["planner"] for r in summary))
     ref = {}
@@ -25,9 +30,9 @@ def main():
                           ("collisions_per_episode", "Collisions per episode"),
                           ("planner_usage", "Usage shares")):
         print(f"{title}, ours:\n")
-        print("| map | agents | " + " | ".join(planners) +
-              " | orig. learned | orig. rule |")
-        print("|---|---|" + "---|" * (len(planners) + 2))
+        print("| map | agents | " + " | ".join(planners) + "".join(
+            f" | orig. {names.get(o, o.upper())}" for o in orig) + " |")
+        print("|---|---|" + "---|" * (len(planners) + len(orig)))
         for m, a in cells:
             out = []
             for p in planners:
@@ -41,13 +46,13 @@ def main():
                     out.append(r[metric].replace(";", " "))
                 else:
                     out.append(f"{float(r[metric]):.3f}")
-            learned = ref.get((m, a, "aio_learned"))
-            rule = ref.get((m, "", "aio_rule"))
             col = "share_drl" if metric == "planner_usage" else metric
             fmt = (lambda v: f"drl:{float(v):.2f}") if metric == "planner_usage" else (
                 lambda v: f"{float(v):.2f}")
-            out.append(fmt(learned[col]) if learned and learned.get(col) else "")
-            out.append(fmt(rule[col]) if rule and rule.get(col) else "")
+            for o in orig:
+                # The original's rule switch is reported per map type only.
+                r = ref.get((m, "" if o == "aio_rule" else a, o))
+                out.append(fmt(r[col]) if r and r.get(col) else "")
             print(f"| {m.replace('eval_', '')} | {a} | " + " | ".join(out) + " |")
         print()
 
