@@ -58,6 +58,16 @@ std::string OutDir(const std::string& name) {
   return JoinPath(std::getenv("TEST_TMPDIR"), name);
 }
 
+// The whole small spec run quietly into OutDir(name): the reference the
+// replay and --planners tests compare with.
+RunOptions RunWholeSpec(const std::string& name) {
+  RunOptions full;
+  full.out_dir = OutDir(name);
+  full.quiet = true;
+  EXPECT_TRUE(RunExperiment(SmallSpec(), full).ok());
+  return full;
+}
+
 TEST(ExperimentEndToEndTest, WritesResultsIndependentOfThreadCount) {
   RunOptions one;
   one.out_dir = OutDir("one");
@@ -214,10 +224,7 @@ TEST(ExperimentEndToEndTest, RecordsTrajectoriesOfTheFirstEpisodes) {
 }
 
 TEST(ExperimentEndToEndTest, ReplayRunsOneEpisodeAsInTheFullRun) {
-  RunOptions full;
-  full.out_dir = OutDir("replay_full");
-  full.quiet = true;
-  ASSERT_TRUE(RunExperiment(SmallSpec(), full).ok());
+  const RunOptions full = RunWholeSpec("replay_full");
   RunOptions replay = full;
   replay.out_dir = OutDir("replay_one");
   replay.replay_planner = "straight_fast_turn";
@@ -263,10 +270,7 @@ TEST(ExperimentEndToEndTest, ReplayRunsOneEpisodeAsInTheFullRun) {
 }
 
 TEST(ExperimentEndToEndTest, PlannersOptionRunsTheNamedRowsInTurn) {
-  RunOptions full;
-  full.out_dir = OutDir("planners_full");
-  full.quiet = true;
-  ASSERT_TRUE(RunExperiment(SmallSpec(), full).ok());
+  const RunOptions full = RunWholeSpec("planners_full");
   RunOptions second = full;
   second.out_dir = OutDir("planners_turn");
   second.planners = {"straight_fast_turn"};
