@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -12,6 +13,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSlack = 1e-3;  // m: "not closer than now" tolerance
+// m: how much closer than now a person must be predicted to come to count
+// as walking into the robot (dodge).
+constexpr double kDodgeCloseIn = 0.05;
 
 struct Disc {  // a pedestrian in the robot frame at the start of the rollout
   Vec2 position;
@@ -52,24 +56,125 @@ double ClearanceAt(const Vec2& p, double t, const std::vector<Vec2>& returns,
   return best;
 }
 
-// Smallest clearance over the rollout's steps 1..K of `command` held.
+int Steps(double horizon_s, double step_s) {
+  return std::max(1, static_cast<int>(std::ceil(horizon_s / step_s - 1e-9)));
+}
+
+// One step of the unicycle; midpoint heading: second-order accurate on the
+// arc.
+void Advance(const Twist& c, double dt, double* x, double* y, double* th) {
+  const double mid = *th + 0.5 * c.w * dt;
+  *x += c.v * std::cos(mid) * dt;
+  *y += c.v * std::sin(mid) * dt;
+  *th += c.w * dt;
+}
+
+// Smallest clearance over the rollout's steps 1..K of `command` held for
+// `horizon_s`.
+double RolloutClearance(const planning::SafetyFilterConfig& config, double horizon_s,
+                        const Twist& command, const std::vector<Vec2>& returns,
+                        const std::vector<Disc>& discs) {
+  const double dt = config.step_s();
+  const double bonus = config.min_clearance_m() - config.min_static_clearance_m();
+  double x = 0.0, y = 0.0, th = 0.0, worst = kInf;
+  for (int k = 1, n = Steps(horizon_s, dt); k <= n; ++k) {
+    Advance(command, dt, &x, &y, &th);
+    worst = std::min(worst, ClearanceAt(Vec2(x, y), k * dt, returns, discs, bonus));
+  }
+  return worst;
+}
+
 double RolloutClearance(const planning::SafetyFilterConfig& config,
                         const Twist& command, const std::vector<Vec2>& returns,
                         const std::vector<Disc>& discs) {
-  const int steps =
-      std::max(1, static_cast<int>(std::ceil(config.horizon_s() / config.step_s() - 1e-9)));
+  return RolloutClearance(config, config.horizon_s(), command, returns, discs);
+}
+
+// The command that turns the robot (heading `th`, robot frame) towards
+// `heading` on the spot at full rate, then drives along it at full speed.
+Twist TowardsHeading(const RobotModel& robot, double heading, double th, double dt) {
+  const double err = WrapAngle(heading - th);
+  if (std::abs(err) > robot.w_max_radps * dt) {
+    return Twist{0.0, std::copysign(robot.w_max_radps, err)};
+  }
+  return Twist{robot.v_max_mps, err / dt};
+}
+
+// Smallest clearance of the turn-then-drive manoeuvre towards `heading`.
+double ManoeuvreClearance(const planning::SafetyFilterConfig& config, const RobotModel& robot,
+                          double heading, const std::vector<Vec2>& returns,
+                          const std::vector<Disc>& discs) {
   const double dt = config.step_s();
+  const double bonus = config.min_clearance_m() - config.min_static_clearance_m();
   double x = 0.0, y = 0.0, th = 0.0, worst = kInf;
-  for (int k = 1; k <= steps; ++k) {
-    // Midpoint heading: second-order accurate on the arc.
-    const double mid = th + 0.5 * command.w * dt;
-    x += command.v * std::cos(mid) * dt;
-    y += command.v * std::sin(mid) * dt;
-    th += command.w * dt;
-    worst = std::min(worst, ClearanceAt(Vec2(x, y), k * dt, returns, discs,
-                                        config.min_clearance_m() - config.min_static_clearance_m()));
+  for (int k = 1, n = Steps(config.dodge().horizon_s(), dt); k <= n; ++k) {
+    Advance(TowardsHeading(robot, heading, th, dt), dt, &x, &y, &th);
+    worst = std::min(worst, ClearanceAt(Vec2(x, y), k * dt, returns, discs, bonus));
   }
   return worst;
+}
+
+// Whether someone, predicted at constant velocity, comes within
+// min_clearance_m of the robot standing still within the dodge horizon,
+// and closer than they are now.
+bool Threatened(const planning::SafetyFilterConfig& config, const std::vector<Disc>& discs) {
+  const double dt = config.step_s();
+  for (const Disc& d : discs) {
+    const double now = d.position.norm() - d.radius;
+    for (int k = 1, n = Steps(config.dodge().horizon_s(), dt); k <= n; ++k) {
+      const double at = (d.position + k * dt * d.velocity).norm() - d.radius;
+      if (at < config.min_clearance_m() && at < now - kDodgeCloseIn) return true;
+    }
+  }
+  return false;
+}
+
+// The dodge (DodgeConfig): nullopt when there is no threat or the planned
+// command keeps clear over the dodge horizon.
+std::optional<SafetyDecision> Dodge(const planning::SafetyFilterConfig& config,
+                                    const RobotModel& robot, const std::vector<Vec2>& returns,
+                                    const std::vector<Disc>& discs, double threshold,
+                                    const Twist& command, const FilterHints& hints) {
+  if (discs.empty() || !Threatened(config, discs)) return std::nullopt;
+  const double horizon = config.dodge().horizon_s();
+  if (RolloutClearance(config, horizon, command, returns, discs) >= threshold) {
+    return std::nullopt;
+  }
+  const double dt = config.step_s();
+  if (hints.dodge_heading_rad) {  // the dodge under way, while it keeps clear
+    const double heading = *hints.dodge_heading_rad;
+    const double clearance = ManoeuvreClearance(config, robot, heading, returns, discs);
+    if (clearance >= threshold) {
+      return SafetyDecision{TowardsHeading(robot, heading, 0.0, dt), true, clearance, heading};
+    }
+  }
+  const int n = config.dodge().headings();
+  SafetyDecision best{command, true, -kInf}, clearest{command, true, -kInf};
+  double best_turn = kInf;
+  auto consider = [&](const Twist& first, double clearance, double direction) {
+    const double turn = std::abs(WrapAngle(direction - hints.preferred_heading_rad));
+    if (clearance >= threshold && turn < best_turn) {
+      best_turn = turn;
+      best = {first, true, clearance, direction};
+    }
+    if (clearance > clearest.clearance_m + 1e-9) {
+      clearest = {first, true, clearance, direction};
+    }
+  };
+  for (int k = 0; k < n; ++k) {
+    const double heading = WrapAngle(-M_PI + 2.0 * M_PI * k / n);
+    consider(TowardsHeading(robot, heading, 0.0, dt),
+             ManoeuvreClearance(config, robot, heading, returns, discs), heading);
+  }
+  std::optional<SafetyDecision> chosen = best_turn < kInf ? best : clearest;
+  if (robot.v_min_mps < 0.0) {  // backing straight up: not a direction to keep
+    const Twist back{robot.v_min_mps, 0.0};
+    const double clearance = RolloutClearance(config, horizon, back, returns, discs);
+    if (best_turn == kInf && clearance > chosen->clearance_m + 1e-9) {
+      chosen = SafetyDecision{back, true, clearance, std::nullopt};
+    }
+  }
+  return chosen;
 }
 
 }  // namespace
@@ -98,6 +203,16 @@ absl::Status CheckSafetyFilterConfig(const planning::SafetyFilterConfig& config)
     return bad("min_static_clearance_m", config.min_static_clearance_m(),
                "in [0, min_clearance_m]");
   }
+  if (config.has_dodge()) {
+    const planning::DodgeConfig& d = config.dodge();
+    if (!(d.horizon_s() >= config.step_s()) || !std::isfinite(d.horizon_s())) {
+      return bad("dodge.horizon_s", d.horizon_s(), ">= step_s");
+    }
+    if (d.headings() < 4) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("safety.dodge.headings = ", d.headings(), ": must be >= 4"));
+    }
+  }
   for (double s : config.speed_scales()) {
     if (!(s >= 0.0 && s < 1.0)) return bad("speed_scales[]", s, "in [0, 1)");
   }
@@ -108,9 +223,12 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
                              const RobotModel& robot, const Pose2& pose,
                              const Scan& scan,
                              const std::vector<DynamicObstacle>& obstacles,
-                             const Twist& command) {
+                             const Twist& command, const FilterHints& hints) {
+  const double horizon =
+      config.has_dodge() ? std::max(config.horizon_s(), config.dodge().horizon_s())
+                         : config.horizon_s();
   const double reach = std::max(std::abs(robot.v_max_mps), std::abs(robot.v_min_mps)) *
-                           config.horizon_s() +
+                           horizon +
                        config.min_clearance_m() + 0.5;  // the larger margin
   const std::vector<Vec2> returns = NearReturns(scan, reach);
   std::vector<Disc> discs;
@@ -129,7 +247,13 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
     *clearance = RolloutClearance(config, c, returns, discs);
     return *clearance >= threshold;
   };
-  SafetyDecision decision{command, false, 0.0};
+  if (config.has_dodge()) {
+    if (std::optional<SafetyDecision> dodge =
+            Dodge(config, robot, returns, discs, threshold, command, hints)) {
+      return *dodge;
+    }
+  }
+  SafetyDecision decision{command, false, 0.0, std::nullopt};
   if (admissible(command, &decision.clearance_m)) return decision;
 
   std::vector<double> scales(config.speed_scales().begin(), config.speed_scales().end());
@@ -186,6 +310,7 @@ SafetyFilteredPlanner::SafetyFilteredPlanner(
 std::unique_ptr<LocalPlanner> SafetyFilteredPlanner::Clone() const {
   auto copy = std::make_unique<SafetyFilteredPlanner>(inner_->Clone(), config_);
   copy->interventions_ = interventions_;
+  copy->dodge_heading_world_ = dodge_heading_world_;
   return copy;
 }
 
@@ -199,8 +324,20 @@ LocalPlanResult SafetyFilteredPlanner::DoPlan(const LocalPlanInput& input) {
     return stop;
   }
   LocalPlanResult result = *std::move(planned);
-  const SafetyDecision decision = FilterCommand(
-      config_, robot(), input.pose, *input.scan, *input.obstacles, result.command);
+  // The subgoal's direction in the robot frame: where a dodge should lean.
+  const Vec2 to_subgoal = input.subgoal.position() - input.pose.position();
+  FilterHints hints;
+  hints.preferred_heading_rad =
+      WrapAngle(std::atan2(to_subgoal.y(), to_subgoal.x()) - input.pose.theta);
+  if (dodge_heading_world_) {
+    hints.dodge_heading_rad = WrapAngle(*dodge_heading_world_ - input.pose.theta);
+  }
+  const SafetyDecision decision = FilterCommand(config_, robot(), input.pose, *input.scan,
+                                                *input.obstacles, result.command, hints);
+  dodge_heading_world_.reset();
+  if (decision.dodge_heading_rad) {
+    dodge_heading_world_ = WrapAngle(*decision.dodge_heading_rad + input.pose.theta);
+  }
   if (decision.intervened) {
     ++interventions_;
     result.command = decision.command;

@@ -8,7 +8,8 @@
 // arc; when even stopping does not keep clear, the admissible command of
 // the velocity window nearest the planned one is taken, and when there is
 // none (someone walks into the robot), the one keeping the largest
-// clearance.
+// clearance. With `dodge {}` it also steps out of the way of people who
+// walk into the robot, seen a few seconds ahead (DodgeConfig).
 //
 // Turned on per planner by `safety {}` in its LocalPlannerConfig; the
 // registry (local_planner_registry.cc) wraps the built planner. The
@@ -17,6 +18,7 @@
 // not a planner: it never steers towards the goal on its own.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -38,15 +40,29 @@ struct SafetyDecision {
   // Predicted smallest clearance of `command` on the pedestrian scale (a
   // return at d counts as d + min_clearance_m - min_static_clearance_m).
   double clearance_m = 0.0;
+  // Set when the command is a dodge's (config.dodge): the direction it
+  // drives off in, robot frame.
+  std::optional<double> dodge_heading_rad;
+};
+
+// What the caller knows beyond the scan and the people (robot frame).
+struct FilterHints {
+  // Where a dodge should lean: the planner passes the subgoal's direction.
+  double preferred_heading_rad = 0.0;
+  // The dodge under way (the last decision's dodge_heading_rad, turned
+  // into the current robot frame): kept while it keeps clear, so that the
+  // robot does not swing between directions.
+  std::optional<double> dodge_heading_rad;
 };
 
 // The filter itself, on robot-frame data: `scan` in the robot frame, and
 // `obstacles` in the world frame with the robot at `pose`.
+// `hints` steer a dodge (config.dodge) and are unused without one.
 SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
                              const RobotModel& robot, const Pose2& pose,
                              const Scan& scan,
                              const std::vector<DynamicObstacle>& obstacles,
-                             const Twist& command);
+                             const Twist& command, const FilterHints& hints = {});
 
 class SafetyFilteredPlanner : public LocalPlanner {
  public:
@@ -54,7 +70,10 @@ class SafetyFilteredPlanner : public LocalPlanner {
   SafetyFilteredPlanner(std::unique_ptr<LocalPlanner> inner,
                         const planning::SafetyFilterConfig& config);
 
-  void Reset() override { inner_->Reset(); }
+  void Reset() override {
+    inner_->Reset();
+    dodge_heading_world_.reset();
+  }
   void Reseed(uint64_t episode_seed) override { inner_->Reseed(episode_seed); }
   std::unique_ptr<LocalPlanner> Clone() const override;
 
@@ -68,6 +87,8 @@ class SafetyFilteredPlanner : public LocalPlanner {
   std::unique_ptr<LocalPlanner> inner_;
   planning::SafetyFilterConfig config_;
   int64_t interventions_ = 0;
+  // The dodge under way, world frame (heading), if any.
+  std::optional<double> dodge_heading_world_;
 };
 
 }  // namespace aio

@@ -31,10 +31,11 @@ PlannerScene BoxRoom() {
   return *std::move(scene);
 }
 
-std::unique_ptr<LocalPlanner> StraightLine(bool safety) {
+std::unique_ptr<LocalPlanner> StraightLine(bool safety, bool dodge = false) {
   proto::LocalPlannerConfig config;
   config.mutable_straight_line();
   if (safety) config.mutable_safety();
+  if (dodge) config.mutable_safety()->mutable_dodge();
   absl::StatusOr<std::unique_ptr<LocalPlanner>> planner =
       CreateLocalPlanner(config, RobotModel{});
   EXPECT_TRUE(planner.ok()) << planner.status();
@@ -121,6 +122,48 @@ TEST(SafetyFilterTest, ClosedLoopKeepsClearWhereTheBarePlannerHitsTheBox) {
             f->interventions());
 }
 
+// A person at 1 m/s walks the robot's line from behind, ignoring it. The
+// one-second filter cannot get a 0.3 m/s robot out of the way (it is hit);
+// with the dodge it turns off the line in time, lets the person pass and
+// drives on to the goal.
+TEST(SafetyFilterTest, DodgeStepsOutOfTheWayOfAPersonFromBehind) {
+  std::unique_ptr<LocalPlanner> filtered = StraightLine(true);
+  absl::StatusOr<test_support::OvertakingRun> hit =
+      test_support::OvertakenByPedestrian(filtered.get());
+  ASSERT_TRUE(hit.ok()) << hit.status();
+  // Footprint to the person's surface: 0.055 m is the evaluation's
+  // collision range (0.355 m from the centre).
+  EXPECT_LT(hit->min_clearance_m, 0.055);
+
+  std::unique_ptr<LocalPlanner> dodging = StraightLine(true, true);
+  absl::StatusOr<test_support::OvertakingRun> dodged =
+      test_support::OvertakenByPedestrian(dodging.get());
+  ASSERT_TRUE(dodged.ok()) << dodged.status();
+  EXPECT_GT(dodged->min_clearance_m, 0.055);
+  EXPECT_LT(dodged->goal_distance_m, 0.3);  // and goes on to the goal
+}
+
+// Someone standing is not walking into the robot: the dodge leaves the
+// command to the one-second filter (slowing down before them).
+TEST(SafetyFilterTest, DodgeIgnoresAStandingPerson) {
+  PlannerScene scene = BoxRoom();
+  scene.pose = Pose2{2.0, 3.0, 0.0};
+  std::vector<DynamicObstacle> people(1);
+  people[0].position = Vec2(2.9, 3.0);  // 0.6 m to their surface
+  people[0].velocity = Vec2(0.0, 0.0);
+  people[0].radius = 0.3;
+  scene.obstacles = people;
+  scene.Rescan();
+  planning::SafetyFilterConfig plain, dodge;
+  dodge.mutable_dodge();
+  const Twist ahead{0.3, 0.0};
+  const SafetyDecision a = FilterCommand(plain, RobotModel{}, scene.pose, scene.scan, people, ahead);
+  const SafetyDecision b = FilterCommand(dodge, RobotModel{}, scene.pose, scene.scan, people, ahead);
+  EXPECT_TRUE(a.intervened);
+  EXPECT_EQ(a.command.v, b.command.v);
+  EXPECT_EQ(a.command.w, b.command.w);
+}
+
 TEST(SafetyFilterTest, BadConfigNamesTheField) {
   proto::LocalPlannerConfig config;
   config.mutable_straight_line();
@@ -133,6 +176,11 @@ TEST(SafetyFilterTest, BadConfigNamesTheField) {
   config.mutable_safety()->set_horizon_s(1.0);
   config.mutable_safety()->add_speed_scales(1.5);
   EXPECT_NE(CreateLocalPlanner(config, RobotModel{}).status().message().find("speed_scales"),
+            std::string::npos);
+  config.mutable_safety()->clear_speed_scales();
+  config.mutable_safety()->mutable_dodge()->set_headings(2);
+  EXPECT_NE(CreateLocalPlanner(config, RobotModel{}).status().message().find(
+                "safety.dodge.headings = 2"),
             std::string::npos);
 }
 
