@@ -148,33 +148,28 @@ std::optional<SafetyDecision> Dodge(const planning::SafetyFilterConfig& config,
       return SafetyDecision{TowardsHeading(robot, heading, 0.0, dt), true, clearance, heading};
     }
   }
+  // The direction nearest the subgoal's whose manoeuvre keeps clear; none:
+  // the clearest, if it keeps dodge.min_clearance_m; else the one-second
+  // filter's fallbacks (in a corridor there is nowhere to dodge to, and
+  // people who avoid the robot make their own room).
   const int n = config.dodge().headings();
-  SafetyDecision best{command, true, -kInf}, clearest{command, true, -kInf};
+  std::optional<SafetyDecision> best, clearest;
   double best_turn = kInf;
-  auto consider = [&](const Twist& first, double clearance, double direction) {
-    const double turn = std::abs(WrapAngle(direction - hints.preferred_heading_rad));
-    if (clearance >= threshold && turn < best_turn) {
-      best_turn = turn;
-      best = {first, true, clearance, direction};
-    }
-    if (clearance > clearest.clearance_m + 1e-9) {
-      clearest = {first, true, clearance, direction};
-    }
-  };
   for (int k = 0; k < n; ++k) {
     const double heading = WrapAngle(-M_PI + 2.0 * M_PI * k / n);
-    consider(TowardsHeading(robot, heading, 0.0, dt),
-             ManoeuvreClearance(config, robot, heading, returns, discs), heading);
-  }
-  std::optional<SafetyDecision> chosen = best_turn < kInf ? best : clearest;
-  if (robot.v_min_mps < 0.0) {  // backing straight up: not a direction to keep
-    const Twist back{robot.v_min_mps, 0.0};
-    const double clearance = RolloutClearance(config, horizon, back, returns, discs);
-    if (best_turn == kInf && clearance > chosen->clearance_m + 1e-9) {
-      chosen = SafetyDecision{back, true, clearance, std::nullopt};
+    const double turn = std::abs(WrapAngle(heading - hints.preferred_heading_rad));
+    if (turn > config.dodge().max_turn_rad() + 1e-9) continue;  // a sidestep, not a retreat
+    const double clearance = ManoeuvreClearance(config, robot, heading, returns, discs);
+    const SafetyDecision d{TowardsHeading(robot, heading, 0.0, dt), true, clearance, heading};
+    if (clearance >= threshold && turn < best_turn) {
+      best_turn = turn;
+      best = d;
     }
+    if (!clearest || clearance > clearest->clearance_m + 1e-9) clearest = d;
   }
-  return chosen;
+  if (best) return best;
+  if (clearest && clearest->clearance_m >= config.dodge().min_clearance_m()) return clearest;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -207,6 +202,12 @@ absl::Status CheckSafetyFilterConfig(const planning::SafetyFilterConfig& config)
     const planning::DodgeConfig& d = config.dodge();
     if (!(d.horizon_s() >= config.step_s()) || !std::isfinite(d.horizon_s())) {
       return bad("dodge.horizon_s", d.horizon_s(), ">= step_s");
+    }
+    if (!(d.min_clearance_m() >= 0.0) || d.min_clearance_m() > config.min_clearance_m()) {
+      return bad("dodge.min_clearance_m", d.min_clearance_m(), "in [0, min_clearance_m]");
+    }
+    if (!(d.max_turn_rad() > 0.0) || d.max_turn_rad() > M_PI) {
+      return bad("dodge.max_turn_rad", d.max_turn_rad(), "in (0, pi]");
     }
     if (d.headings() < 4) {
       return absl::InvalidArgumentError(
