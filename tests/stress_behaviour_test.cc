@@ -7,7 +7,8 @@
 //    exceed the door);
 //  - a dead end that a standing person closes is left, and the goal
 //    reached the long way round, when the global planner learns
-//    persistent blockages; without it the robot waits until time runs out;
+//    persistent blockages or the stuck recovery closes what holds the
+//    robot up; without either the robot waits until time runs out;
 //  - no zig-zag: down a 1.6 m corridor with two people coming head-on,
 //    TEB's heading changes at most 1 rad per metre driven (the shipped
 //    footprint clearance, which cannot pass, aside).
@@ -83,10 +84,18 @@ constexpr char kDeadEnd[] = R"pb(
 )pb";
 
 TEST(StressBehaviourTest, DeadEndLeftWhenBlockagesAreLearned) {
-  proto::ExperimentSpec learning = Scene(kDeadEnd, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }");
-  ASSERT_TRUE(learning.global_planner().has_blockage());
+  proto::ExperimentSpec spec = Scene(kDeadEnd, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }");
+  ASSERT_TRUE(spec.global_planner().has_blockage());
+  ASSERT_TRUE(spec.global_planner().has_recovery());
+  proto::ExperimentSpec learning = spec;  // blockage memory alone
+  learning.mutable_global_planner()->clear_recovery();
   EXPECT_EQ(Successes(learning, "dead_end_learning"), 2);
-  proto::ExperimentSpec blind = learning;
+  // The stuck recovery alone also gets out: after 10 s without progress it
+  // closes the corridor ahead and the global planner leads round.
+  proto::ExperimentSpec recovering = spec;
+  recovering.mutable_global_planner()->clear_blockage();
+  EXPECT_EQ(Successes(recovering, "dead_end_recovering"), 2);
+  proto::ExperimentSpec blind = learning;  // neither
   blind.mutable_global_planner()->clear_blockage();
   EXPECT_EQ(Successes(blind, "dead_end_blind"), 0);
 }
