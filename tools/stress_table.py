@@ -41,10 +41,12 @@ def main():
                 r = cell.get((p, m))
                 if not r:
                     continue
-                print("| %s | %s | %s | %s | %.2f | %.2f (%.2f–%.2f) | %.2f | %.1f | %.2f |" % (
+                # No success: no time of successes to show.
+                time = "%.1f" % float(r["travel_time_s"]) if float(r["success_rate"]) > 0 else "–"
+                print("| %s | %s | %s | %s | %.2f | %.2f (%.2f–%.2f) | %.2f | %s | %.2f |" % (
                     s, mode, p, r["episodes"], float(r["success_rate"]), float(r["clean_success_rate"]),
                     float(r["clean_success_rate_lo"]), float(r["clean_success_rate_hi"]),
-                    float(r["collisions_per_episode"]), float(r["travel_time_s"]), float(r["timeout_rate"])))
+                    float(r["collisions_per_episode"]), time, float(r["timeout_rate"])))
     return 0
 
 
