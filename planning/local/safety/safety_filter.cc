@@ -69,19 +69,27 @@ void Advance(const Twist& c, double dt, double* x, double* y, double* th) {
   *th += c.w * dt;
 }
 
-// Smallest clearance over the rollout's steps 1..K of `command` held for
-// `horizon_s`.
-double RolloutClearance(const planning::SafetyFilterConfig& config, double horizon_s,
-                        const Twist& command, const std::vector<Vec2>& returns,
-                        const std::vector<Disc>& discs) {
+// Smallest clearance over a rollout's steps 1..K of `horizon_s`, the
+// command of each step `command_at(heading)` (robot frame).
+template <typename CommandAt>
+double Clearance(const planning::SafetyFilterConfig& config, double horizon_s,
+                 const CommandAt& command_at, const std::vector<Vec2>& returns,
+                 const std::vector<Disc>& discs) {
   const double dt = config.step_s();
   const double bonus = config.min_clearance_m() - config.min_static_clearance_m();
   double x = 0.0, y = 0.0, th = 0.0, worst = kInf;
   for (int k = 1, n = Steps(horizon_s, dt); k <= n; ++k) {
-    Advance(command, dt, &x, &y, &th);
+    Advance(command_at(th), dt, &x, &y, &th);
     worst = std::min(worst, ClearanceAt(Vec2(x, y), k * dt, returns, discs, bonus));
   }
   return worst;
+}
+
+// ... of `command` held for `horizon_s`.
+double RolloutClearance(const planning::SafetyFilterConfig& config, double horizon_s,
+                        const Twist& command, const std::vector<Vec2>& returns,
+                        const std::vector<Disc>& discs) {
+  return Clearance(config, horizon_s, [&](double) { return command; }, returns, discs);
 }
 
 double RolloutClearance(const planning::SafetyFilterConfig& config,
@@ -104,14 +112,10 @@ Twist TowardsHeading(const RobotModel& robot, double heading, double th, double 
 double ManoeuvreClearance(const planning::SafetyFilterConfig& config, const RobotModel& robot,
                           double heading, const std::vector<Vec2>& returns,
                           const std::vector<Disc>& discs) {
-  const double dt = config.step_s();
-  const double bonus = config.min_clearance_m() - config.min_static_clearance_m();
-  double x = 0.0, y = 0.0, th = 0.0, worst = kInf;
-  for (int k = 1, n = Steps(config.dodge().horizon_s(), dt); k <= n; ++k) {
-    Advance(TowardsHeading(robot, heading, th, dt), dt, &x, &y, &th);
-    worst = std::min(worst, ClearanceAt(Vec2(x, y), k * dt, returns, discs, bonus));
-  }
-  return worst;
+  return Clearance(
+      config, config.dodge().horizon_s(),
+      [&](double th) { return TowardsHeading(robot, heading, th, config.step_s()); }, returns,
+      discs);
 }
 
 // Whether someone, predicted at constant velocity, comes within
