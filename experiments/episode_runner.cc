@@ -141,6 +141,7 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   row.planner_usage = l.UsageString();
   row.switches = l.switches();
   row.recoveries = l.navigation().num_recoveries();
+  row.give_ways = l.navigation().num_give_ways();
   const EpisodeMetricValues m = l.metrics();
   row.curvature = m.curvature;
   row.roughness = m.roughness;

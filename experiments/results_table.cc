@@ -19,10 +19,11 @@
 namespace aio {
 namespace {
 
-constexpr int kEpisodeColumns = 35;
-// Logs written before `recoveries` (34), before the metric columns (26) and
-// before `switches` (25); their rows parse with 0 recoveries, unknown
-// metrics and 0 switches.
+constexpr int kEpisodeColumns = 36;
+// Logs written before `give_ways` (35), before `recoveries` (34), before the
+// metric columns (26) and before `switches` (25); their rows parse with 0
+// give-ways, 0 recoveries, unknown metrics and 0 switches.
+constexpr int kNoGiveWaysColumns = 35;
 constexpr int kNoRecoveriesColumns = 34;
 constexpr int kNoMetricsColumns = 26;
 constexpr int kOldEpisodeColumns = 25;
@@ -276,7 +277,7 @@ std::string EpisodesCsvHeader() {
   for (const EpisodeMetricColumn& c : EpisodeMetricColumns()) {
     absl::StrAppend(&out, ",", c.name);
   }
-  return out + ",recoveries\n";
+  return out + ",recoveries,give_ways\n";
 }
 
 namespace {
@@ -304,7 +305,7 @@ std::string EpisodeCsvLine(const EpisodeRow& r) {
       r.static_collisions, ",", NumOrEmpty(r.start_x_m), ",",
       NumOrEmpty(r.start_y_m), ",", NumOrEmpty(r.goal_x_m), ",",
       NumOrEmpty(r.goal_y_m), ",", r.switches, MetricFields(r), ",",
-      r.recoveries, "\n");
+      r.recoveries, ",", r.give_ways, "\n");
 }
 
 std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
@@ -411,6 +412,10 @@ absl::Status ParseEpisodeFields(const std::vector<std::string>& f,
       !absl::SimpleAtoi(f[kNoRecoveriesColumns], &r->recoveries)) {
     return bad("recoveries");
   }
+  if (f.size() > kNoGiveWaysColumns &&
+      !absl::SimpleAtoi(f[kNoGiveWaysColumns], &r->give_ways)) {
+    return bad("give_ways");
+  }
   return absl::OkStatus();
 }
 
@@ -421,7 +426,7 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
   std::vector<EpisodeRow> rows;
   // A row has one of the layouts this code wrote over time (25: before
   // `switches`, 26: before the metric columns, 34: before `recoveries`, 35:
-  // now), and at least as many
+  // before `give_ways`, 36: now), and at least as many
   // columns as the file's header: an older log resumed by a newer version
   // gets longer rows appended, while a row shorter than its header is a line
   // torn before its end.
@@ -438,12 +443,13 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     }
     const std::string where = absl::StrCat(source, ":", line_no);
     const bool known = f.size() == kEpisodeColumns ||
+                       f.size() == kNoGiveWaysColumns ||
                        f.size() == kNoRecoveriesColumns ||
                        f.size() == kNoMetricsColumns ||
                        f.size() == kOldEpisodeColumns;
     if (!known || f.size() < header_columns) {
       return absl::InvalidArgumentError(absl::StrCat(
-          where, ": expected ", kEpisodeColumns, " columns (", kNoRecoveriesColumns,
+          where, ": expected ", kEpisodeColumns, " columns (", kNoGiveWaysColumns, ", ", kNoRecoveriesColumns,
           ", ", kNoMetricsColumns, " or ", kOldEpisodeColumns, " in older logs, not fewer than the header's ",
           header_columns, "), got ", f.size()));
     }

@@ -121,6 +121,7 @@ cc_test(
     ],
     deps = [
         "//core:file_io",
+        "//third_party:absl",
         "//experiments:experiment_runner",
         "//experiments:results_table",
         "//planning/local/teb:teb_planner",

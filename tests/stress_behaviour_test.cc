@@ -11,12 +11,20 @@
 //    robot up; without either the robot waits until time runs out;
 //  - no zig-zag: down a 1.6 m corridor with two people coming head-on,
 //    TEB's heading changes at most 1 rad per metre driven (the shipped
-//    footprint clearance, which cannot pass, aside).
+//    footprint clearance, which cannot pass, aside);
+//  - niche used: two people who ignore the robot come head-on down a 1.6 m
+//    corridor; with global_planner.give_way the robot waits for them in
+//    the niche ahead and then goes on to the goal without touching anyone;
+//    without it, it meets them in the corridor.
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
 #include "core/file_io.h"
 #include "experiments/experiment_runner.h"
 #include "experiments/results_table.h"
@@ -40,10 +48,13 @@ proto::ExperimentSpec Scene(const std::string& world, const std::string& planner
   return spec;
 }
 
-// The run's episodes.
-std::vector<EpisodeRow> RunScene(const proto::ExperimentSpec& spec, const std::string& name) {
+// The run's episodes (and the first `trajectories` episodes' trajectories
+// in <TEST_TMPDIR>/<name>/trajectories/).
+std::vector<EpisodeRow> RunScene(const proto::ExperimentSpec& spec, const std::string& name,
+                                 int trajectories = 0) {
   RunOptions options;
   options.out_dir = JoinPath(std::getenv("TEST_TMPDIR"), name);
+  options.trajectories = trajectories;
   options.threads = 2;
   options.quiet = true;
   options.print_summary = false;
@@ -116,6 +127,74 @@ TEST(StressBehaviourTest, NoZigZagDownACorridorWithOncomingPeople) {
     // weaving down the corridor makes 2 and more.
     EXPECT_LT(r.angle_over_length_radpm, 1.0) << r.episode;
   }
+}
+
+constexpr char kNiche[] = R"pb(
+  name: "niche_160"
+  arena_scenario { json_path: "data/stress/scenarios/niche_160.json" }
+)pb";
+
+// How far up and back the robot got in each recorded trajectory of a run
+// (by episode).
+struct Extent {
+  double highest_y = -1e9;
+  double lowest_x = 1e9;
+};
+std::vector<Extent> Extents(const std::string& name) {
+  std::vector<std::string> paths;
+  const std::string dir = JoinPath(std::getenv("TEST_TMPDIR"), name + "/trajectories");
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string path = entry.path().string();
+    if (path.find("_agents.csv") == std::string::npos) paths.push_back(path);
+  }
+  std::sort(paths.begin(), paths.end());  // ..._e000.csv, _e001.csv
+  std::vector<Extent> out;
+  for (const std::string& path : paths) {
+    auto text = ReadFileToString(path);
+    EXPECT_TRUE(text.ok()) << path;
+    Extent e;
+    bool header = true;
+    for (absl::string_view line : absl::StrSplit(text.ok() ? *text : "", '\n')) {
+      if (header || line.empty()) {  // time_s,x_m,y_m,...
+        header = false;
+        continue;
+      }
+      const std::vector<std::string> f = absl::StrSplit(line, ',');
+      double x = 0.0, y = 0.0;
+      if (f.size() > 2 && absl::SimpleAtod(f[1], &x) && absl::SimpleAtod(f[2], &y)) {
+        e.highest_y = std::max(e.highest_y, y);
+        e.lowest_x = std::min(e.lowest_x, x);
+      }
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+TEST(StressBehaviourTest, NicheUsedWhenPeopleComeHeadOn) {
+  proto::ExperimentSpec spec =
+      Scene(kNiche, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }");
+  ASSERT_FALSE(spec.global_planner().has_give_way());
+  proto::ExperimentSpec giving = spec;
+  giving.mutable_global_planner()->mutable_give_way();
+  for (const EpisodeRow& r : RunScene(giving, "niche_give_way", /*trajectories=*/2)) {
+    EXPECT_EQ(r.outcome, "success") << r.episode;
+    EXPECT_EQ(r.collisions, 0) << r.episode;
+    EXPECT_GE(r.give_ways, 1) << r.episode;
+  }
+  // The corridor's wall is at y 2.6, the niche 1 m deep above it at x 7.4-8.6
+  // (data/stress/make_scenes.py): the robot's centre went into the niche
+  // in episode 0; otherwise it may wait in the lobby behind instead, when
+  // the people come too soon to make the niche (the corridor runs y 1.0-2.6
+  // from x 4).
+  const std::vector<Extent> extents = Extents("niche_give_way");
+  ASSERT_EQ(extents.size(), 2u);
+  EXPECT_GT(extents[0].highest_y, 2.6);
+  for (const Extent& e : extents) {
+    EXPECT_TRUE(e.highest_y > 2.6 || e.lowest_x < 4.0) << e.highest_y << " " << e.lowest_x;
+  }
+  // Without giving way the robot meets the people in the corridor.
+  EXPECT_EQ(Successes(spec, "niche_meet"), 0);
 }
 
 }  // namespace

@@ -136,6 +136,26 @@ def corridor(width):
     return s
 
 
+def niche():
+    """A 1.6 m corridor off a lobby with a 1.2 x 1.0 m niche 2.4 m ahead of
+    the robot; two people come down it head-on and go on into the lobby
+    behind the robot (they do not come back): the robot has to wait in the
+    niche for them to pass."""
+    s = Scene("niche_160", 19.0, 4.4,
+              "A 1.6 m corridor with a 1.2 m wide, 1.0 m deep niche 2.4 m ahead of "
+              "the robot; two people come down it head-on, into the lobby behind.")
+    y0, y1 = 1.0, 2.6
+    mid = (y0 + y1) / 2
+    s.wall(4.0, 0, 19.0, y0)     # the corridor, x 4-19, off a lobby at x < 4
+    s.wall(4.0, y1, 19.0, 4.4)
+    s.clear(7.4, y1 - 0.05, 8.6, y1 + 1.0)  # the niche
+    s.start, s.goal = (5.6, mid), (18.0, mid)
+    lobby = [(2.0, mid), (1.0, 3.6), (1.0, 0.8)]
+    s.person((15.0, mid), lobby, vmax=0.5)
+    s.person((17.0, mid), lobby, vmax=0.5)
+    return s
+
+
 def dead_end():
     """The short way to the goal is a 1.6 m corridor where a person stands
     talking; the long way round is open."""
@@ -244,7 +264,7 @@ def plot(scenes, path):
 
 
 def main():
-    scenes = [doors(0.9), doors(1.0), doors(1.2), corridor(1.6), corridor(2.0),
+    scenes = [doors(0.9), doors(1.0), doors(1.2), corridor(1.6), corridor(2.0), niche(),
               dead_end(), u_trap(), hall(15), hall(30), office()]
     for s in scenes:
         s.write()

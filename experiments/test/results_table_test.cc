@@ -62,17 +62,21 @@ std::string WithoutLastColumns(const std::string& csv, int n) {
 
 constexpr int kMetricColumns = 8;
 
-// An episodes.csv of the version before `recoveries` (34 columns).
-std::string WithoutRecoveries(const std::string& csv) {
+// An episodes.csv of the version before `give_ways` (35 columns).
+std::string WithoutGiveWays(const std::string& csv) {
   return WithoutLastColumns(csv, 1);
+}
+// ... before `recoveries` too (34 columns).
+std::string WithoutRecoveries(const std::string& csv) {
+  return WithoutLastColumns(csv, 2);
 }
 // ... before the metric columns too (26 columns).
 std::string WithoutMetrics(const std::string& csv) {
-  return WithoutLastColumns(csv, kMetricColumns + 1);
+  return WithoutLastColumns(csv, kMetricColumns + 2);
 }
 // ... and before `switches` too (25 columns).
 std::string WithoutLastColumn(const std::string& csv) {
-  return WithoutLastColumns(csv, kMetricColumns + 2);
+  return WithoutLastColumns(csv, kMetricColumns + 3);
 }
 
 TEST(PercentileTest, InterpolatesLinearly) {
@@ -165,8 +169,8 @@ TEST(EpisodesCsvTest, SwitchesThenTheMetricColumns) {
   EXPECT_THAT(EpisodesCsvHeader(),
               ::testing::HasSubstr(",goal_y_m,switches,curvature,roughness,"));
   EXPECT_THAT(EpisodesCsvHeader(),
-              ::testing::EndsWith(",personal_space_time_s,recoveries\n"));
-  EXPECT_THAT(EpisodeCsvLine(r), ::testing::EndsWith(",12,,,,,,,,,0\n"));  // unknown
+              ::testing::EndsWith(",personal_space_time_s,recoveries,give_ways\n"));
+  EXPECT_THAT(EpisodeCsvLine(r), ::testing::EndsWith(",12,,,,,,,,,0,0\n"));  // unknown
 }
 
 TEST(EpisodesCsvTest, MetricsRoundTripAndOldLogsHaveNone) {
@@ -237,7 +241,7 @@ TEST(EpisodesCsvTest, RecoveriesRoundTripAndOldRowsHaveNone) {
   auto back = ParseEpisodesCsv(EpisodesToCsv({r}), "new.csv");
   ASSERT_TRUE(back.ok()) << back.status();
   EXPECT_EQ((*back)[0].recoveries, 2);
-  EXPECT_THAT(EpisodesCsvHeader(), ::testing::EndsWith(",recoveries\n"));
+  EXPECT_THAT(EpisodesCsvHeader(), ::testing::EndsWith(",recoveries,give_ways\n"));
   // A log of the version before the column, resumed by this one.
   const std::string old_csv = WithoutRecoveries(EpisodesToCsv({r}));
   auto mixed = ParseEpisodesCsv(old_csv + EpisodeCsvLine(r), "partial.csv");
@@ -248,6 +252,23 @@ TEST(EpisodesCsvTest, RecoveriesRoundTripAndOldRowsHaveNone) {
   EXPECT_EQ((*mixed)[0].switches, r.switches);
 }
 
+TEST(EpisodesCsvTest, GiveWaysRoundTripAndOldRowsHaveNone) {
+  EpisodeRow r = Row("teb", "success", 0, 10.5, 0.1);
+  r.recoveries = 1;
+  r.give_ways = 3;
+  auto back = ParseEpisodesCsv(EpisodesToCsv({r}), "new.csv");
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ((*back)[0].give_ways, 3);
+  // A log of the version before the column, resumed by this one.
+  auto mixed = ParseEpisodesCsv(WithoutGiveWays(EpisodesToCsv({r})) + EpisodeCsvLine(r),
+                                "partial.csv");
+  ASSERT_TRUE(mixed.ok()) << mixed.status();
+  ASSERT_EQ(mixed->size(), 2u);
+  EXPECT_EQ((*mixed)[0].give_ways, 0);
+  EXPECT_EQ((*mixed)[0].recoveries, 1);
+  EXPECT_EQ((*mixed)[1].give_ways, 3);
+}
+
 TEST(EpisodesCsvTest, ShortRowUnderNewHeaderIsAnError) {
   // Under a header with `switches`, a 25-field row is a torn line.
   const EpisodeRow r = Row("dwa", "success", 0, 1, 0.1);
@@ -256,13 +277,13 @@ TEST(EpisodesCsvTest, ShortRowUnderNewHeaderIsAnError) {
   auto back = ParseEpisodesCsv(csv, "new.csv");
   ASSERT_FALSE(back.ok());
   EXPECT_THAT(std::string(back.status().message()),
-              ::testing::HasSubstr("new.csv:3: expected 35 columns"));
+              ::testing::HasSubstr("new.csv:3: expected 36 columns"));
   EXPECT_THAT(std::string(back.status().message()), ::testing::HasSubstr("got 25"));
 }
 
 TEST(EpisodesCsvTest, BadSwitchesNamesLineAndColumn) {
   std::string csv = EpisodesToCsv({Row("dwa", "success", 0, 1, 0.1)});
-  csv.replace(csv.rfind(",0,,,,,,,,,0\n"), 3, ",x,");
+  csv.replace(csv.rfind(",0,,,,,,,,,0,0\n"), 3, ",x,");
   auto back = ParseEpisodesCsv(csv, "e.csv");
   ASSERT_FALSE(back.ok());
   EXPECT_THAT(std::string(back.status().message()),

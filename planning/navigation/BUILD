@@ -15,11 +15,24 @@ cc_library(
 )
 
 cc_library(
+    name = "give_way",
+    srcs = ["give_way.cc"],
+    hdrs = ["give_way.h"],
+    deps = [
+        "//core:geometry",
+        "//perception:costmap",
+        "//planning/global:global_planner_config_cc_proto",
+        "//third_party:absl",
+    ],
+)
+
+cc_library(
     name = "navigation_stack",
     srcs = ["navigation_stack.cc"],
     hdrs = ["navigation_stack.h"],
     deps = [
         ":blockage_memory",
+        ":give_way",
         "//core:geometry",
         "//core:scan",
         "//core:status_macros",
@@ -60,6 +73,15 @@ cc_test(
         ":corridor_room",
         ":navigation_stack",
         "//planning/global:global_planner",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "give_way_test",
+    srcs = ["test/give_way_test.cc"],
+    deps = [
+        ":give_way",
         "//third_party:gtest_main",
     ],
 )

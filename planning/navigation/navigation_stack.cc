@@ -75,10 +75,15 @@ absl::StatusOr<std::unique_ptr<NavigationStack>> NavigationStack::Create(
     blockage.emplace(global_planner.blockage(), costmap, perception,
                      /*learn=*/global_planner.has_blockage());
   }
+  std::optional<GiveWay> give_way;
+  if (global_planner.has_give_way()) {
+    ASSIGN_OR_RETURN(GiveWay g, GiveWay::Create(global_planner.give_way(), costmap));
+    give_way = std::move(g);
+  }
   return std::unique_ptr<NavigationStack>(new NavigationStack(
       costmap, std::move(renderer), std::move(dynamic), std::move(localizer),
       std::move(scheduler), std::move(blockage), std::move(recovery),
-      std::move(ahead)));
+      std::move(ahead), std::move(give_way)));
 }
 
 void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
@@ -87,6 +92,7 @@ void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
   scheduler_.Reset();
   if (blockage_) blockage_->Reset(goal.position());
   stuck_ = StuckWatch();
+  if (give_way_) give_way_->Reset();
   frame_ = NavigationFrame();
 }
 
@@ -130,7 +136,15 @@ const NavigationFrame& NavigationStack::Update(
 
   const int plans_before = scheduler_.num_plans();
   if (blockage_) blockage_->Update(time_s, f.localized_pose, f.dynamic_scan);
-  if (recovery_) WatchForStuck(time_s, f.localized_pose);
+  if (recovery_) {
+    // Waiting in a refuge (the last update gave way) is not being stuck:
+    // the window starts again when the robot goes on.
+    if (f.giving_way) {
+      stuck_.started = false;
+    } else {
+      WatchForStuck(time_s, f.localized_pose);
+    }
+  }
   scheduler_.Update(time_s, blockage_ ? blockage_->costmap() : *costmap_,
                     f.localized_pose, goal_);
   f.replanned = scheduler_.num_plans() != plans_before;
@@ -157,6 +171,15 @@ const NavigationFrame& NavigationStack::Update(
   f.input.static_scan = &f.static_scan;
   f.input.dynamic_scan = &f.dynamic_scan;
   f.input.lookahead = nullptr;
+  f.giving_way = false;
+  if (give_way_) {
+    if (const Path2* way = give_way_->Update(time_s, f.localized_pose, scheduler_.path(),
+                                             obstacles_)) {
+      f.input.global_path = way;
+      f.input.subgoal = scheduler_.sampler().Sample(*way, f.localized_pose, way->back());
+      f.giving_way = true;
+    }
+  }
   return f;
 }
 

@@ -8,7 +8,10 @@
 //   the persistent blockages the dynamic scan has shown (blockage_memory.h).
 //   With global_planner.recovery a robot that has not moved
 //   stuck_distance_m in stuck_window_s closes the path just ahead of it for
-//   the global planner, which then plans round (RecoveryConfig).
+//   the global planner, which then plans round (RecoveryConfig). With
+//   global_planner.give_way the local planner is led into a niche or side
+//   room while people come head-on through a narrow passage, and waits
+//   there until they are by (give_way.h).
 // No simulator here: callers pass the sensor scan, pose and velocity.
 //
 // Update() returns a frame whose LocalPlanInput points into this object; it
@@ -32,6 +35,7 @@
 #include "planning/global/subgoal_sampler.h"
 #include "planning/local/local_planner.h"
 #include "planning/navigation/blockage_memory.h"
+#include "planning/navigation/give_way.h"
 
 namespace aio {
 
@@ -42,6 +46,7 @@ struct NavigationFrame {
   double min_dynamic_range_m = 0.0;  // nearest dynamic beam
   bool has_path = false;
   bool replanned = false;  // the global plan was recomputed this update
+  bool giving_way = false;  // input leads to a refuge, not along the plan
   double global_plan_ms = 0.0;  // time of this update's replan, if any
   double perception_ms = 0.0;   // localization + static + dynamic scan
   LocalPlanInput input;
@@ -69,6 +74,7 @@ class NavigationStack {
     scheduler_.CopyStateFrom(other.scheduler_);
     blockage_ = other.blockage_;
     stuck_ = other.stuck_;
+    give_way_ = other.give_way_;
     goal_ = other.goal_;
   }
 
@@ -89,6 +95,9 @@ class NavigationStack {
   const Pose2& goal() const { return goal_; }
   // Times this episode the stuck recovery closed a passage.
   int num_recoveries() const { return stuck_.recoveries; }
+  // Times this episode the robot gave way to oncoming people (null config: 0).
+  int num_give_ways() const { return give_way_ ? give_way_->num_give_ways() : 0; }
+  const GiveWay* give_way() const { return give_way_ ? &*give_way_ : nullptr; }
 
  private:
   NavigationStack(const Costmap* costmap, StaticScanRenderer renderer,
@@ -96,7 +105,8 @@ class NavigationStack {
                   GlobalPlanScheduler scheduler,
                   std::optional<BlockageMemory> blockage,
                   std::optional<planning::RecoveryConfig> recovery,
-                  std::optional<SubgoalSampler> ahead)
+                  std::optional<SubgoalSampler> ahead,
+                  std::optional<GiveWay> give_way)
       : costmap_(costmap),
         renderer_(std::move(renderer)),
         dynamic_(std::move(dynamic)),
@@ -104,7 +114,8 @@ class NavigationStack {
         scheduler_(std::move(scheduler)),
         blockage_(std::move(blockage)),
         recovery_(std::move(recovery)),
-        ahead_(std::move(ahead)) {}
+        ahead_(std::move(ahead)),
+        give_way_(std::move(give_way)) {}
 
   // The stuck recovery's watch: where the robot was when the window began.
   struct StuckWatch {
@@ -124,6 +135,7 @@ class NavigationStack {
   std::optional<BlockageMemory> blockage_;
   std::optional<planning::RecoveryConfig> recovery_;
   std::optional<SubgoalSampler> ahead_;  // block_ahead_m along the path
+  std::optional<GiveWay> give_way_;
   StuckWatch stuck_;
   Pose2 goal_;
   Scan sensor_copy_;

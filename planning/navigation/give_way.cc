@@ -1,0 +1,310 @@
+#include "planning/navigation/give_way.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+
+namespace aio {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Arclength step at which the path's cross-section is measured (m).
+constexpr double kSectionStep = 0.1;
+
+// The point of segment a-b nearest to p, as the fraction along it.
+double Project(const Vec2& a, const Vec2& b, const Vec2& p) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  return len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+}
+
+}  // namespace
+
+absl::Status CheckGiveWayConfig(const planning::GiveWayConfig& c) {
+  for (const auto& [field, v] :
+       {std::pair<const char*, double>{"pass_width_m", c.pass_width_m()},
+        {"lookahead_m", c.lookahead_m()},
+        {"path_distance_m", c.path_distance_m()},
+        {"min_approach_mps", c.min_approach_mps()},
+        {"search_radius_m", c.search_radius_m()},
+        {"refuge_offset_m", c.refuge_offset_m()},
+        {"speed_mps", c.speed_mps()},
+        {"max_wait_s", c.max_wait_s()}}) {
+    if (!(std::isfinite(v) && v > 0.0)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("global_planner.give_way.", field, " = ", v, ": must be > 0"));
+    }
+  }
+  for (const auto& [field, v] :
+       {std::pair<const char*, double>{"refuge_clearance_m", c.refuge_clearance_m()},
+        {"margin_s", c.margin_s()},
+        {"traverse_clearance_m", c.traverse_clearance_m()}}) {
+    if (!(std::isfinite(v) && v >= 0.0)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("global_planner.give_way.", field, " = ", v, ": must be >= 0"));
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<GiveWay> GiveWay::Create(const planning::GiveWayConfig& config,
+                                        const Costmap* costmap) {
+  if (costmap == nullptr) return absl::InvalidArgumentError("GiveWay: null costmap");
+  if (absl::Status s = CheckGiveWayConfig(config); !s.ok()) return s;
+  return GiveWay(config, costmap);
+}
+
+void GiveWay::Reset() {
+  state_ = State::kWatching;
+  since_s_ = 0.0;
+  way_.clear();
+  num_give_ways_ = 0;
+}
+
+double GiveWay::CrossSection(const Vec2& point, const Vec2& along) const {
+  const OccupancyGrid& g = costmap_->grid();
+  const double cap = config_.pass_width_m();
+  const Vec2 n = Vec2(-along.y(), along.x()).normalized();
+  double width = 0.0;
+  for (const double side : {1.0, -1.0}) {
+    double d = 0.0;
+    for (; d < cap; d += g.resolution_m) {
+      const Vec2 q = point + side * d * n;
+      int cx, cy;
+      g.WorldToCell(q.x(), q.y(), &cx, &cy);
+      if (!g.InBounds(cx, cy) || g.Occupied(cx, cy)) break;
+    }
+    width += d;
+  }
+  return std::min(width, cap);
+}
+
+std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
+    const Pose2& robot, const Path2& path, const std::vector<DynamicObstacle>& people,
+    bool require_narrow) const {
+  std::vector<Oncoming> out;
+  const int n = static_cast<int>(path.size());
+  if (n < 2 || people.empty()) return out;
+  std::vector<double> s(n, 0.0);  // arclength at each vertex
+  for (int i = 1; i < n; ++i) s[i] = s[i - 1] + Distance(path[i - 1], path[i]);
+  // The robot's place on the path.
+  const Vec2 r = robot.position();
+  int seg0 = 0;
+  double s_robot = 0.0;
+  double nearest = kInf;
+  for (int i = 0; i + 1 < n; ++i) {
+    const Vec2 a = path[i].position(), b = path[i + 1].position();
+    const double t = Project(a, b, r);
+    const double d = (a + t * (b - a) - r).norm();
+    if (d < nearest) {
+      nearest = d;
+      seg0 = i;
+      s_robot = s[i] + t * (s[i + 1] - s[i]);
+    }
+  }
+  const double s_end = s_robot + config_.lookahead_m();
+  for (const DynamicObstacle& p : people) {
+    const double speed = p.velocity.norm();
+    const Vec2 to_robot = r - p.position;
+    const double gap = to_robot.norm();
+    if (speed < config_.min_approach_mps() || gap <= 0.0 ||
+        p.velocity.dot(to_robot) / gap < config_.min_approach_mps()) {
+      continue;  // standing, or not closing on the robot
+    }
+    // Nearest point of the path ahead (robot .. robot + lookahead).
+    double best = kInf, s_person = 0.0;
+    Vec2 person_on_path = p.position;
+    for (int i = seg0; i + 1 < n && s[i] <= s_end; ++i) {
+      const Vec2 a = path[i].position(), b = path[i + 1].position();
+      const double t = Project(a, b, p.position);
+      const double si = s[i] + t * (s[i + 1] - s[i]);
+      if (si < s_robot || si > s_end) continue;
+      const double d = (a + t * (b - a) - p.position).norm();
+      if (d < best) {
+        best = d;
+        s_person = si;
+        person_on_path = a + t * (b - a);
+      }
+    }
+    if (best > config_.path_distance_m()) continue;
+    // The narrowest cross-section of the path between the two, and the
+    // person's walk: the path from them back to the robot.
+    double narrowest = kInf;
+    Oncoming o;
+    o.speed = speed;
+    for (int i = seg0; i + 1 < n && s[i] <= s_person; ++i) {
+      const Vec2 a = path[i].position(), b = path[i + 1].position();
+      const double len = s[i + 1] - s[i];
+      if (len <= 0.0) continue;
+      const Vec2 along = (b - a) / len;
+      for (double si = std::max(s[i], s_robot); si <= std::min(s[i + 1], s_person);
+           si += kSectionStep) {
+        narrowest = std::min(narrowest, CrossSection(a + (si - s[i]) * along, along));
+      }
+      o.walk.push_back(a + (std::max(s[i], s_robot) - s[i]) * along);
+    }
+    if ((require_narrow && narrowest >= config_.pass_width_m()) || o.walk.empty()) continue;
+    // The path shifted sideways to the person (the path need not run down
+    // the corridor's middle, nor the person).
+    const Vec2 shift = p.position - person_on_path;
+    for (Vec2& w : o.walk) w += shift;
+    o.walk.push_back(p.position);
+    std::reverse(o.walk.begin(), o.walk.end());
+    // On past the robot's place, the way the path came.
+    const Vec2 a = path[seg0].position(), b = path[seg0 + 1].position();
+    const Vec2 back = (a - b).norm() > 0.0 ? Vec2((a - b).normalized()) : Vec2(-p.velocity / speed);
+    o.walk.push_back(o.walk.back() + config_.search_radius_m() * back);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+double GiveWay::OffsetFrom(const Oncoming& o, const Vec2& p, double* along) {
+  double best = kInf, best_along = 0.0, walked = 0.0;
+  for (size_t i = 0; i + 1 < o.walk.size(); ++i) {
+    const Vec2& a = o.walk[i];
+    const Vec2& b = o.walk[i + 1];
+    const double t = Project(a, b, p);
+    const double d = (a + t * (b - a) - p).norm();
+    const double len = (b - a).norm();
+    if (d < best) {
+      best = d;
+      best_along = walked + t * len;
+    }
+    walked += len;
+  }
+  if (along != nullptr) *along = best_along;
+  return best;
+}
+
+bool GiveWay::FindRefuge(const Pose2& robot, const Vec2& goal,
+                         const std::vector<Oncoming>& oncoming,
+                         const std::vector<DynamicObstacle>& people) {
+  const OccupancyGrid& g = costmap_->grid();
+  const double res = g.resolution_m;
+  const int half = static_cast<int>(std::ceil(config_.search_radius_m() / res)) + 1;
+  const int side = 2 * half + 1;
+  int rcx, rcy;
+  g.WorldToCell(robot.x, robot.y, &rcx, &rcy);
+  const int x0 = rcx - half, y0 = rcy - half;
+  auto centre = [&](int cx, int cy) {
+    return Vec2(g.origin_x_m + (cx + 0.5) * res, g.origin_y_m + (cy + 0.5) * res);
+  };
+  auto traversable = [&](int cx, int cy) {
+    if (!g.InBounds(cx, cy) || costmap_->CellDistance(cx, cy) < config_.traverse_clearance_m()) {
+      return false;
+    }
+    const Vec2 c = centre(cx, cy);
+    for (const DynamicObstacle& p : people) {
+      if ((c - p.position).norm() < p.radius + config_.traverse_clearance_m()) return false;
+    }
+    return true;
+  };
+
+  std::vector<double> cost(side * side, kInf);
+  std::vector<int> parent(side * side, -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  const int start = half * side + half;
+  cost[start] = 0.0;
+  open.push({0.0, start});
+  int best_in_time = -1, best_late = -1;
+  double best_score = kInf, best_slack = -kInf;
+  while (!open.empty()) {
+    const auto [c, k] = open.top();
+    open.pop();
+    if (c > cost[k]) continue;
+    const int cx = x0 + k % side, cy = y0 + k / side;
+    const Vec2 here = centre(cx, cy);
+    if (g.InBounds(cx, cy) && costmap_->CellDistance(cx, cy) >= config_.refuge_clearance_m()) {
+      double arrive_s = kInf;  // when the first oncoming person gets near
+      bool off_every_line = true;
+      for (const Oncoming& o : oncoming) {
+        double along = 0.0;
+        if (OffsetFrom(o, here, &along) < config_.refuge_offset_m()) off_every_line = false;
+        arrive_s = std::min(arrive_s,
+                            std::max(0.0, along - config_.refuge_offset_m()) / o.speed);
+      }
+      if (off_every_line) {
+        const double slack = arrive_s - c / config_.speed_mps() - config_.margin_s();
+        const double score = c + (here - goal).norm();
+        if (slack >= 0.0 && score < best_score) {
+          best_score = score;
+          best_in_time = k;
+        }
+        if (slack > best_slack) {
+          best_slack = slack;
+          best_late = k;
+        }
+      }
+    }
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const int nx = cx + dx, ny = cy + dy;
+        if (nx < x0 || ny < y0 || nx >= x0 + side || ny >= y0 + side) continue;
+        const double nc = c + res * ((dx != 0 && dy != 0) ? M_SQRT2 : 1.0);
+        const int nk = (ny - y0) * side + (nx - x0);
+        if (nc > config_.search_radius_m() || nc >= cost[nk] || !traversable(nx, ny)) continue;
+        cost[nk] = nc;
+        parent[nk] = k;
+        open.push({nc, nk});
+      }
+    }
+  }
+  int chosen = best_in_time;
+  if (chosen < 0 && best_late >= 0 && best_slack >= -config_.margin_s()) chosen = best_late;
+  if (chosen < 0) return false;
+
+  std::vector<int> cells;
+  for (int k = chosen; k >= 0; k = parent[k]) cells.push_back(k);
+  std::reverse(cells.begin(), cells.end());
+  way_.clear();
+  way_.push_back(robot);
+  for (size_t i = 1; i < cells.size(); ++i) {
+    const Vec2 p = centre(x0 + cells[i] % side, y0 + cells[i] / side);
+    const Vec2 from = way_.back().position();
+    way_.push_back({p.x(), p.y(), std::atan2(p.y() - from.y(), p.x() - from.x())});
+  }
+  refuge_ = way_.back().position();
+  return true;
+}
+
+const Path2* GiveWay::Update(double time_s, const Pose2& robot, const Path2& path,
+                             const std::vector<DynamicObstacle>& people) {
+  // While giving way, anyone still coming counts, narrow stretch or not
+  // (next to the refuge the passage is wider by it).
+  const std::vector<Oncoming> oncoming =
+      FindOncoming(robot, path, people, /*require_narrow=*/state_ != State::kGivingWay);
+  const Vec2 goal = path.empty() ? robot.position() : path.back().position();
+  switch (state_) {
+    case State::kGaveUp:
+      if (oncoming.empty()) state_ = State::kWatching;
+      return nullptr;
+    case State::kWatching:
+      if (oncoming.empty() || !FindRefuge(robot, goal, oncoming, people)) return nullptr;
+      state_ = State::kGivingWay;
+      since_s_ = time_s;
+      ++num_give_ways_;
+      return &way_;
+    case State::kGivingWay:
+      if (oncoming.empty()) {
+        state_ = State::kWatching;
+        return nullptr;
+      }
+      if (time_s - since_s_ > config_.max_wait_s() || time_s < since_s_) {
+        state_ = State::kGaveUp;
+        return nullptr;
+      }
+      // The refuge is kept: the path replanned from it runs through it, so
+      // the walks the people are now taken to have would not fit it.
+      return &way_;
+  }
+  return nullptr;
+}
+
+}  // namespace aio
