@@ -164,12 +164,34 @@ absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
   return labels;
 }
 
+// Which worlds --worlds selects (by the name their rows carry); an unknown
+// name is an error that lists the names there are.
+absl::StatusOr<std::vector<bool>> SelectWorlds(const RunOptions& options,
+                                               const std::vector<PreparedWorld>& worlds) {
+  std::vector<bool> selected(worlds.size(), options.worlds.empty());
+  for (const std::string& name : options.worlds) {
+    bool found = false;
+    for (size_t w = 0; w < worlds.size(); ++w) {
+      if (worlds[w].map.name == name) selected[w] = found = true;
+    }
+    if (!found) {
+      std::vector<std::string> names;
+      for (const PreparedWorld& pw : worlds) names.push_back(pw.map.name);
+      return absl::InvalidArgumentError(absl::StrCat(
+          "--worlds: no world named '", name, "' in ", options.spec_source, " (it has ",
+          absl::StrJoin(names, ", "), ")"));
+    }
+  }
+  return selected;
+}
+
 // Plan: the episodes of this shard not done yet, episode-major so that a
 // partial run covers all planners evenly. A planner runs --episodes, else
 // its own `episodes`, else the spec's; none when --planners leaves it out.
 std::vector<Job> PlanJobs(const proto::ExperimentSpec& spec,
                           const RunOptions& options,
                           const std::vector<std::string>& labels,
+                          const std::vector<bool>& selected,
                           const std::set<std::tuple<std::string, int, int>>& done) {
   if (options.replaying()) {
     const int p = static_cast<int>(
@@ -192,6 +214,7 @@ std::vector<Job> PlanJobs(const proto::ExperimentSpec& spec,
   for (int e = 0; e < most; ++e) {
     if (e % options.shard_count != options.shard_index) continue;
     for (int w = 0; w < spec.worlds_size(); ++w) {
+      if (!selected[w]) continue;
       for (int p = 0; p < spec.planners_size(); ++p) {
         if (e < episodes[p] && !done.count({labels[p], w, e})) {
           jobs.push_back({p, w, e});
@@ -373,7 +396,8 @@ absl::Status RunExperiment(const proto::ExperimentSpec& input_spec,
     ASSIGN_OR_RETURN(rows, ReadPartial(JoinPath(options.out_dir, "episodes.partial.csv")));
     for (const EpisodeRow& r : rows) done.insert({r.planner, r.world_index, r.episode});
   }
-  const std::vector<Job> jobs = PlanJobs(spec, options, labels, done);
+  ASSIGN_OR_RETURN(const std::vector<bool> selected, SelectWorlds(options, worlds));
+  const std::vector<Job> jobs = PlanJobs(spec, options, labels, selected, done);
   RETURN_IF_ERROR(RunJobs(spec, options, worlds, jobs, &rows));
   return WriteResults(options, labels, std::move(rows));
 }

@@ -38,6 +38,10 @@ struct RunOptions {
   // planners already in the partial log are kept on --resume, so the rows
   // of one spec can be run in turn into one results folder.
   std::vector<std::string> planners;
+  // Run only the worlds with these names (the `map` of their rows; empty:
+  // all); episode seeds stay those of the whole spec (they follow the
+  // world's index in it).
+  std::vector<std::string> worlds;
   std::string revision;    // recorded in revision.txt
   std::string spec_source = "spec";  // file name used in error messages
 };

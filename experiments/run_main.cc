@@ -1,5 +1,5 @@
 // bazel run //experiments:run -- --spec=FILE --out=DIR [--threads=N]
-//     [--episodes=N] [--resume] [--shard=I/N] [--planners=NAME,...]
+//     [--episodes=N] [--resume] [--shard=I/N] [--planners=NAME,...] [--worlds=NAME,...]
 // Runs the episodes a spec names and writes DIR/{spec.textproto,
 // revision.txt, episodes.csv, summary.csv}. See README.md.
 
@@ -39,6 +39,11 @@ ABSL_FLAG(std::string, planners, "",
           "NAME,NAME: run only these planner rows of the spec (default all); "
           "with --resume, rows of the others already in OUT are kept");
 
+ABSL_FLAG(std::string, worlds, "",
+          "NAME,NAME: run only these worlds of the spec (default all; episode "
+          "seeds as in the whole spec); with --resume, rows of the others "
+          "already in OUT are kept");
+
 namespace {
 
 int Fail(const std::string& message) {
@@ -75,6 +80,9 @@ int main(int argc, char** argv) {
   }
   if (const std::string names = absl::GetFlag(FLAGS_planners); !names.empty()) {
     options.planners = absl::StrSplit(names, ',', absl::SkipEmpty());
+  }
+  if (const std::string names = absl::GetFlag(FLAGS_worlds); !names.empty()) {
+    options.worlds = absl::StrSplit(names, ',', absl::SkipEmpty());
   }
   std::string out = absl::GetFlag(FLAGS_out);
   if (const std::string replay = absl::GetFlag(FLAGS_replay); !replay.empty()) {

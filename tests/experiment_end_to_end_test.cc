@@ -300,6 +300,37 @@ TEST(ExperimentEndToEndTest, PlannersOptionRunsTheNamedRowsInTurn) {
                                    "straight_line, straight_fast_turn)"));
 }
 
+TEST(ExperimentEndToEndTest, WorldsOptionRunsTheNamedWorldsWithTheWholeSpecsSeeds) {
+  const RunOptions full = RunWholeSpec("worlds_full");
+  const std::vector<EpisodeRow> fresh = ReadRows(full.out_dir);
+  ASSERT_FALSE(fresh.empty());
+  const std::string second_world = fresh.back().map;  // world 1
+  ASSERT_EQ(fresh.back().world_index, 1);
+  RunOptions one = full;
+  one.out_dir = OutDir("worlds_one");
+  one.worlds = {second_world};
+  ASSERT_TRUE(RunExperiment(SmallSpec(), one).ok());
+  const std::vector<EpisodeRow> only = ReadRows(one.out_dir);
+  ASSERT_EQ(only.size(), 6u);  // 2 planners x 3 episodes of the one world
+  for (const EpisodeRow& r : only) {
+    EXPECT_EQ(r.world_index, 1);
+    bool matched = false;  // the same trial as in the whole run
+    for (const EpisodeRow& f : fresh) {
+      if (f.planner == r.planner && f.world_index == 1 && f.episode == r.episode) {
+        matched = true;
+        EXPECT_EQ(f.seed, r.seed);
+        EXPECT_DOUBLE_EQ(f.path_length_m, r.path_length_m);
+      }
+    }
+    EXPECT_TRUE(matched) << r.planner << " " << r.episode;
+  }
+  RunOptions bad = full;
+  bad.out_dir = OutDir("worlds_bad");
+  bad.worlds = {"nowhere"};
+  EXPECT_THAT(std::string(RunExperiment(SmallSpec(), bad).message()),
+              ::testing::HasSubstr("--worlds: no world named 'nowhere'"));
+}
+
 TEST(ExperimentEndToEndTest, BadPlannerConfigIsAnErrorBeforeRunning) {
   proto::ExperimentSpec spec = SmallSpec();
   spec.mutable_planners(0)->mutable_straight_line()->set_heading_gain(-1);

@@ -57,7 +57,7 @@ INSTANTIATE_TEST_SUITE_P(
                     "arena_eval_cadrl", "arena_aio_protocol", "arena_eval_aio",
                     "arena_eval_aio_fast", "arena_eval_aio_learned",
                     "arena_eval_aio_recovery", "soak",
-                    "stress"));
+                    "stress", "stress_give_way"));
 
 class ShippedTrainSpecTest : public testing::TestWithParam<std::string> {};
 
