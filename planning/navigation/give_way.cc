@@ -42,7 +42,8 @@ absl::Status CheckGiveWayConfig(const planning::GiveWayConfig& c) {
   for (const auto& [field, v] :
        {std::pair<const char*, double>{"refuge_clearance_m", c.refuge_clearance_m()},
         {"margin_s", c.margin_s()},
-        {"traverse_clearance_m", c.traverse_clearance_m()}}) {
+        {"traverse_clearance_m", c.traverse_clearance_m()},
+        {"min_narrow_length_m", c.min_narrow_length_m()}}) {
     if (!(std::isfinite(v) && v >= 0.0)) {
       return absl::InvalidArgumentError(
           absl::StrCat("global_planner.give_way.", field, " = ", v, ": must be >= 0"));
@@ -133,7 +134,7 @@ std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
     if (best > config_.path_distance_m()) continue;
     // The narrowest cross-section of the path between the two, and the
     // person's walk: the path from them back to the robot.
-    double narrowest = kInf;
+    double narrow_run = 0.0, longest_narrow = 0.0;  // m of path below pass_width_m
     Oncoming o;
     o.speed = speed;
     for (int i = seg0; i + 1 < n && s[i] <= s_person; ++i) {
@@ -143,11 +144,18 @@ std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
       const Vec2 along = (b - a) / len;
       for (double si = std::max(s[i], s_robot); si <= std::min(s[i + 1], s_person);
            si += kSectionStep) {
-        narrowest = std::min(narrowest, CrossSection(a + (si - s[i]) * along, along));
+        if (CrossSection(a + (si - s[i]) * along, along) < config_.pass_width_m()) {
+          narrow_run += kSectionStep;
+          longest_narrow = std::max(longest_narrow, narrow_run);
+        } else {
+          narrow_run = 0.0;
+        }
       }
       o.walk.push_back(a + (std::max(s[i], s_robot) - s[i]) * along);
     }
-    if ((require_narrow && narrowest >= config_.pass_width_m()) || o.walk.empty()) continue;
+    if ((require_narrow && longest_narrow < config_.min_narrow_length_m()) || o.walk.empty()) {
+      continue;
+    }
     // The path shifted sideways to the person (the path need not run down
     // the corridor's middle, nor the person).
     const Vec2 shift = p.position - person_on_path;

@@ -7,7 +7,9 @@
 // path ahead), walking towards the robot along it at min_approach_mps or
 // more, with a stretch of path between robot and person whose free
 // cross-section (across the path, wall to wall on the known map) is below
-// pass_width_m. When there are any, it searches (Dijkstra on the known map
+// pass_width_m for min_narrow_length_m on end (a corridor; in front of a
+// door the local planner waits anyway, and the people's walk beyond it is
+// not the robot's path). When there are any, it searches (Dijkstra on the known map
 // within search_radius_m of path, keeping traverse_clearance_m from walls
 // and from the people) for a *refuge*: a cell refuge_clearance_m from the
 // walls and refuge_offset_m from every oncoming person's line of walk,

@@ -1,7 +1,7 @@
 // GiveWay (global_planner.give_way): a person coming head-on down a
 // corridor too narrow to pass them in sends the robot into the niche, and
 // lets it go again once they are by; nobody, a person walking away, a
-// person standing and a corridor wide enough leave the path alone.
+// person standing, a corridor wide enough and a door leave the path alone.
 
 #include "planning/navigation/give_way.h"
 
@@ -111,6 +111,38 @@ TEST_F(GiveWayTest, ACorridorWideEnoughToPassInIsShared) {
   EXPECT_LT(give_way_->CrossSection(Vec2(6.0, 2.5), Vec2::UnitX()), 3.1);
   const Path2 path = Straight(5.6, 15.0, 2.5);
   EXPECT_EQ(give_way_->Update(0.0, {5.6, 2.5, 0.0}, path, {Person(12.0, 2.5, -0.5)}), nullptr);
+}
+
+TEST(GiveWayDoorTest, ADoorIsNoCorridor) {
+  // Two rooms (x < 8, x > 8.2) joined by a 1 m door at y 2-3: the path
+  // through it is narrow for the wall's 0.2 m only.
+  OccupancyGrid g;
+  g.resolution_m = 0.05;
+  g.width = 320;
+  g.height = 100;
+  g.occupied.assign(g.width * g.height, 0);
+  for (int y = 0; y < g.height; ++y) {
+    for (int x = 0; x < g.width; ++x) {
+      const double cx = (x + 0.5) * 0.05, cy = (y + 0.5) * 0.05;
+      g.occupied[g.Index(x, y)] = cx >= 8.0 && cx <= 8.2 && (cy < 2.0 || cy > 3.0);
+    }
+  }
+  auto costmap = Costmap::Create(g, perception::PerceptionConfig());
+  ASSERT_TRUE(costmap.ok());
+  auto give_way = GiveWay::Create(planning::GiveWayConfig(), &*costmap);
+  ASSERT_TRUE(give_way.ok());
+  EXPECT_EQ(give_way->Update(0.0, {5.0, 2.5, 0.0}, Straight(5.0, 12.0, 2.5),
+                             {Person(10.0, 2.5, -0.5)}),
+            nullptr);
+  EXPECT_EQ(give_way->num_give_ways(), 0);
+  // Counting 0.1 m of narrow as a corridor, the robot would stand aside.
+  planning::GiveWayConfig short_narrow;
+  short_narrow.set_min_narrow_length_m(0.1);
+  auto eager = GiveWay::Create(short_narrow, &*costmap);
+  ASSERT_TRUE(eager.ok());
+  EXPECT_NE(eager->Update(0.0, {5.0, 2.5, 0.0}, Straight(5.0, 12.0, 2.5),
+                          {Person(10.0, 2.5, -0.5)}),
+            nullptr);
 }
 
 TEST_F(GiveWayTest, CrossSectionIsWallToWall) {
