@@ -39,7 +39,7 @@ double FreeRunAcross(const OccupancyGrid& g, double x, double y0, double y1) {
 
 TEST(StressScenesTest, EveryWorldLoadsAndHasAPlanFromStartToGoal) {
   const proto::ExperimentSpec spec = StressSpec();
-  ASSERT_EQ(spec.worlds_size(), 20);
+  ASSERT_EQ(spec.worlds_size(), 22);  // 11 scenes x {ignoring, avoiding}
   planning::GlobalPlannerConfig astar;
   astar.mutable_astar();
   auto planner = GlobalPlanner::Create(astar);
@@ -85,6 +85,11 @@ TEST(StressScenesTest, DoorsAndCorridorsHaveTheirStatedWidths) {
   EXPECT_NEAR(width_of("corridor_160", 4.0, 0.2, 3.8), 1.6, 0.051);
   EXPECT_NEAR(width_of("corridor_200", 4.0, 0.2, 4.2), 2.0, 0.051);
   EXPECT_NEAR(width_of("corridor_160", 8.5, 0.2, 3.8), 1.6 + 1.0, 0.11);
+  // niche_160: the corridor from x 4, its niche at x 7.4-8.6, the lobby
+  // behind the start as high as the map.
+  EXPECT_NEAR(width_of("niche_160", 6.0, 0.2, 4.2), 1.6, 0.051);
+  EXPECT_NEAR(width_of("niche_160", 8.0, 0.2, 4.2), 1.6 + 1.0, 0.11);
+  EXPECT_NEAR(width_of("niche_160", 2.0, 0.2, 4.2), 4.0, 0.051);
   // The office hallway, between two doors.
   EXPECT_NEAR(width_of("office", 6.0 - 0.5, 4.25, 6.75), 2.4, 0.051);
 }

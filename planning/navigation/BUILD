@@ -1,10 +1,17 @@
 package(default_visibility = ["//visibility:public"])
 
 cc_library(
+    name = "field_checks",
+    hdrs = ["field_checks.h"],
+    deps = ["//third_party:absl"],
+)
+
+cc_library(
     name = "blockage_memory",
     srcs = ["blockage_memory.cc"],
     hdrs = ["blockage_memory.h"],
     deps = [
+        ":field_checks",
         "//core:geometry",
         "//core:scan",
         "//perception:costmap",
@@ -19,6 +26,7 @@ cc_library(
     srcs = ["give_way.cc"],
     hdrs = ["give_way.h"],
     deps = [
+        ":field_checks",
         "//core:geometry",
         "//perception:costmap",
         "//planning/global:global_planner_config_cc_proto",
@@ -32,6 +40,7 @@ cc_library(
     hdrs = ["navigation_stack.h"],
     deps = [
         ":blockage_memory",
+        ":field_checks",
         ":give_way",
         "//core:geometry",
         "//core:scan",

@@ -5,35 +5,24 @@
 #include <utility>
 #include <vector>
 
-#include "absl/strings/str_cat.h"
+#include "planning/navigation/field_checks.h"
 
 namespace aio {
 
 absl::Status CheckBlockageConfig(const planning::BlockageConfig& c) {
-  auto positive = [](const char* field, double v) {
-    return std::isfinite(v) && v > 0.0
-               ? absl::OkStatus()
-               : absl::InvalidArgumentError(absl::StrCat(
-                     "global_planner.blockage.", field, " = ", v, ": must be > 0"));
-  };
-  for (const auto& [field, v] :
-       {std::pair<const char*, double>{"cell_m", c.cell_m()},
-        {"persist_s", c.persist_s()},
-        {"gap_s", c.gap_s()},
-        {"forget_s", c.forget_s()}}) {
-    if (absl::Status s = positive(field, v); !s.ok()) return s;
+  constexpr absl::string_view kPrefix = "global_planner.blockage.";
+  if (absl::Status s = CheckFields(kPrefix, {{"cell_m", c.cell_m()},
+                                             {"persist_s", c.persist_s()},
+                                             {"gap_s", c.gap_s()},
+                                             {"forget_s", c.forget_s()}});
+      !s.ok()) {
+    return s;
   }
-  if (!(c.inflate_m() >= 0.0) || !(c.min_wall_distance_m() >= 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "global_planner.blockage.inflate_m = ", c.inflate_m(), ", min_wall_distance_m = ",
-        c.min_wall_distance_m(), ": must be >= 0"));
-  }
-  if (!(c.goal_keep_clear_m() >= 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "global_planner.blockage.goal_keep_clear_m = ", c.goal_keep_clear_m(),
-        ": must be >= 0"));
-  }
-  return absl::OkStatus();
+  return CheckFields(kPrefix,
+                     {{"inflate_m", c.inflate_m()},
+                      {"min_wall_distance_m", c.min_wall_distance_m()},
+                      {"goal_keep_clear_m", c.goal_keep_clear_m()}},
+                     /*allow_zero=*/true);
 }
 
 BlockageMemory::BlockageMemory(const planning::BlockageConfig& config,

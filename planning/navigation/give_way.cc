@@ -6,7 +6,7 @@
 #include <queue>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
+#include "planning/navigation/field_checks.h"
 
 namespace aio {
 namespace {
@@ -25,31 +25,24 @@ double Project(const Vec2& a, const Vec2& b, const Vec2& p) {
 }  // namespace
 
 absl::Status CheckGiveWayConfig(const planning::GiveWayConfig& c) {
-  for (const auto& [field, v] :
-       {std::pair<const char*, double>{"pass_width_m", c.pass_width_m()},
-        {"lookahead_m", c.lookahead_m()},
-        {"path_distance_m", c.path_distance_m()},
-        {"min_approach_mps", c.min_approach_mps()},
-        {"search_radius_m", c.search_radius_m()},
-        {"refuge_offset_m", c.refuge_offset_m()},
-        {"speed_mps", c.speed_mps()},
-        {"max_wait_s", c.max_wait_s()}}) {
-    if (!(std::isfinite(v) && v > 0.0)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("global_planner.give_way.", field, " = ", v, ": must be > 0"));
-    }
+  constexpr absl::string_view kPrefix = "global_planner.give_way.";
+  if (absl::Status s = CheckFields(kPrefix, {{"pass_width_m", c.pass_width_m()},
+                                             {"lookahead_m", c.lookahead_m()},
+                                             {"path_distance_m", c.path_distance_m()},
+                                             {"min_approach_mps", c.min_approach_mps()},
+                                             {"search_radius_m", c.search_radius_m()},
+                                             {"refuge_offset_m", c.refuge_offset_m()},
+                                             {"speed_mps", c.speed_mps()},
+                                             {"max_wait_s", c.max_wait_s()}});
+      !s.ok()) {
+    return s;
   }
-  for (const auto& [field, v] :
-       {std::pair<const char*, double>{"refuge_clearance_m", c.refuge_clearance_m()},
-        {"margin_s", c.margin_s()},
-        {"traverse_clearance_m", c.traverse_clearance_m()},
-        {"min_narrow_length_m", c.min_narrow_length_m()}}) {
-    if (!(std::isfinite(v) && v >= 0.0)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("global_planner.give_way.", field, " = ", v, ": must be >= 0"));
-    }
-  }
-  return absl::OkStatus();
+  return CheckFields(kPrefix,
+                     {{"refuge_clearance_m", c.refuge_clearance_m()},
+                      {"margin_s", c.margin_s()},
+                      {"traverse_clearance_m", c.traverse_clearance_m()},
+                      {"min_narrow_length_m", c.min_narrow_length_m()}},
+                     /*allow_zero=*/true);
 }
 
 absl::StatusOr<GiveWay> GiveWay::Create(const planning::GiveWayConfig& config,

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <utility>
 
-#include "absl/strings/str_cat.h"
 #include "core/status_macros.h"
+#include "planning/navigation/field_checks.h"
 
 namespace aio {
 namespace {
@@ -20,27 +20,19 @@ double MsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 absl::Status CheckRecoveryConfig(const planning::RecoveryConfig& c) {
-  for (const auto& [field, v] : {std::pair<const char*, double>{"stuck_window_s", c.stuck_window_s()},
-                                 {"stuck_distance_m", c.stuck_distance_m()},
-                                 {"block_radius_m", c.block_radius_m()},
-                                 {"forget_s", c.forget_s()}}) {
-    if (!(std::isfinite(v) && v > 0.0)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("global_planner.recovery.", field, " = ", v, ": must be > 0"));
-    }
+  constexpr absl::string_view kPrefix = "global_planner.recovery.";
+  if (absl::Status s = CheckFields(kPrefix, {{"stuck_window_s", c.stuck_window_s()},
+                                             {"stuck_distance_m", c.stuck_distance_m()},
+                                             {"block_radius_m", c.block_radius_m()},
+                                             {"forget_s", c.forget_s()}});
+      !s.ok()) {
+    return s;
   }
-  for (const auto& [field, v] : {std::pair<const char*, double>{"block_ahead_m", c.block_ahead_m()},
-                                 {"goal_keep_clear_m", c.goal_keep_clear_m()}}) {
-    if (!(std::isfinite(v) && v >= 0.0)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("global_planner.recovery.", field, " = ", v, ": must be >= 0"));
-    }
-  }
-  if (c.max_per_episode() < 0) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "global_planner.recovery.max_per_episode = ", c.max_per_episode(), ": must be >= 0"));
-  }
-  return absl::OkStatus();
+  return CheckFields(kPrefix,
+                     {{"block_ahead_m", c.block_ahead_m()},
+                      {"goal_keep_clear_m", c.goal_keep_clear_m()},
+                      {"max_per_episode", static_cast<double>(c.max_per_episode())}},
+                     /*allow_zero=*/true);
 }
 
 absl::StatusOr<std::unique_ptr<NavigationStack>> NavigationStack::Create(
