@@ -179,5 +179,18 @@ TEST(TrainingMatchesEvaluation, SwitchTrainedBehindTheFilterIsIdentical) {
       "learning/models/aio/teb_drl_safe/switch_policy.pb");
 }
 
+// The wider list (TEB, MPC, DWA, DRL, RLCA), shipped trained behind the
+// filter, deployed as the evaluation runs it.
+TEST(TrainingMatchesEvaluation, WideSwitchTrainedBehindTheFilterIsIdentical) {
+  ExpectSameEpisode(
+      "name: \"aio_learned_wide_safe\" safety {} aio { switch { learned { model_path: "
+      "\"learning/models/aio/wide_safe/switch_policy.pb\" } } "
+      "candidates { teb { evasion { horizon_s: 5 } } } "
+      "candidates { mpc { evasion { horizon_s: 5 } } } candidates { dwa {} } "
+      "candidates { drl {} } candidates { rlca {} } }",
+      5, "kind: SWITCH scan_beams: 90 include_velocity: true",
+      "learning/models/aio/wide_safe/switch_policy.pb");
+}
+
 }  // namespace
 }  // namespace aio

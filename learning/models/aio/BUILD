@@ -17,6 +17,17 @@ filegroup(
     srcs = ["teb_drl_safe/switch_policy.pb"],
 )
 
+# TEB, MPC, DWA, DRL, RLCA trained behind the safety filter and the stuck
+# recovery (experiments/specs/train_aio_wide_safe.textproto): `planners {
+# safety {} aio { switch { learned { model_path:
+# "learning/models/aio/wide_safe/switch_policy.pb" } } candidates { teb {
+# evasion { horizon_s: 5 } } } candidates { mpc { evasion { horizon_s: 5 } } }
+# candidates { dwa {} } candidates { drl {} } candidates { rlca {} } } }`.
+filegroup(
+    name = "wide_safe",
+    srcs = ["wide_safe/switch_policy.pb"],
+)
+
 exports_files(glob([
     "*/train_spec.textproto",
     "*/metrics.csv",
