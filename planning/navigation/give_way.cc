@@ -125,9 +125,11 @@ std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
       }
     }
     if (best > config_.path_distance_m()) continue;
-    // The narrowest cross-section of the path between the two, and the
-    // person's walk: the path from them back to the robot.
+    // How much of the path between the two is narrow (sampled every
+    // kSectionStep of arclength; only when it matters), and the person's
+    // walk: the path from them back to the robot.
     double narrow_run = 0.0, longest_narrow = 0.0;  // m of path below pass_width_m
+    double next_sample = s_robot;
     Oncoming o;
     o.speed = speed;
     for (int i = seg0; i + 1 < n && s[i] <= s_person; ++i) {
@@ -135,9 +137,10 @@ std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
       const double len = s[i + 1] - s[i];
       if (len <= 0.0) continue;
       const Vec2 along = (b - a) / len;
-      for (double si = std::max(s[i], s_robot); si <= std::min(s[i + 1], s_person);
-           si += kSectionStep) {
-        if (CrossSection(a + (si - s[i]) * along, along) < config_.pass_width_m()) {
+      for (; require_narrow && next_sample <= std::min(s[i + 1], s_person);
+           next_sample += kSectionStep) {
+        const Vec2 at = a + (std::max(next_sample, s[i]) - s[i]) * along;
+        if (CrossSection(at, along) < config_.pass_width_m()) {
           narrow_run += kSectionStep;
           longest_narrow = std::max(longest_narrow, narrow_run);
         } else {
