@@ -39,6 +39,7 @@ cc_test(
         "//sim:world_map",
         "//third_party:absl",
         "//third_party:gtest_main",
+        "@com_google_protobuf//:protobuf",
     ],
 )
 

@@ -4,9 +4,11 @@
 // training spec (train_*) parses, validates, and its first environment
 // builds (maps, candidates) and starts an episode.
 
+#include <map>
 #include <string>
 #include <vector>
 
+#include "google/protobuf/util/message_differencer.h"
 #include "gtest/gtest.h"
 #include "learning/env/nav_env.h"
 #include "experiments/sweep_runner.h"
@@ -56,8 +58,47 @@ INSTANTIATE_TEST_SUITE_P(
                     "arena_eval_dwa", "arena_eval_drl", "arena_eval_rlca",
                     "arena_eval_cadrl", "arena_aio_protocol", "arena_eval_aio",
                     "arena_eval_aio_fast", "arena_eval_aio_learned",
-                    "arena_eval_aio_recovery", "soak",
+                    "arena_eval_aio_unfiltered", "arena_eval_aio_recovery", "soak",
                     "stress", "stress_give_way"));
+
+// The README's switch table is run by arena_eval_aio_learned; its rows were
+// measured from arena_eval_aio_recovery. Both specs must give the same
+// episodes: the same world, rules and seeds, and every row they share
+// configured alike (random and oracle are arena_eval_aio_learned's own).
+TEST(ShippedSpecs, SwitchTableSpecMatchesTheRecoverySpecItsRowsRanFrom) {
+  proto::ExperimentSpec table, recovery;
+  ASSERT_TRUE(ReadTextSpecFile(
+      "experiments/specs/arena_eval_aio_learned.textproto", &table).ok());
+  ASSERT_TRUE(ReadTextSpecFile(
+      "experiments/specs/arena_eval_aio_recovery.textproto", &recovery).ok());
+  std::map<std::string, const proto::LocalPlannerConfig*> recovery_rows;
+  for (const proto::LocalPlannerConfig& row : recovery.planners()) {
+    recovery_rows[row.name()] = &row;
+  }
+  int shared = 0;
+  for (const proto::LocalPlannerConfig& row : table.planners()) {
+    auto it = recovery_rows.find(row.name());
+    if (it == recovery_rows.end()) {
+      EXPECT_TRUE(row.has_aio() && (row.aio().switch_().has_random() ||
+                                    row.aio().switch_().has_oracle()))
+          << row.name() << " is in neither spec's shared rows";
+      continue;
+    }
+    ++shared;
+    EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(
+        row, *it->second)) << row.name() << " differs between the specs";
+  }
+  EXPECT_EQ(shared, 8);
+  proto::ExperimentSpec table_world = table, recovery_world = recovery;
+  table_world.clear_planners();
+  table_world.clear_name();
+  recovery_world.clear_planners();
+  recovery_world.clear_name();
+  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(
+      table_world, recovery_world))
+      << "arena_eval_aio_learned's world, rules or seeds differ from "
+         "arena_eval_aio_recovery's";
+}
 
 class ShippedTrainSpecTest : public testing::TestWithParam<std::string> {};
 
