@@ -46,6 +46,7 @@ cc_library(
         "//core:status_macros",
         "//learning/env:curriculum",
         "//learning/env:vec_env",
+        "//learning/ppo:policy_model",
         "//learning/ppo:ppo_agent",
         "//proto:experiment_spec_validation",
         "//proto:text_spec",

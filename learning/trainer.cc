@@ -20,6 +20,7 @@
 #include "core/status_macros.h"
 #include "learning/env/curriculum.h"
 #include "learning/env/vec_env.h"
+#include "learning/ppo/policy_model.h"
 #include "learning/ppo/ppo_agent.h"
 #include "proto/experiment_spec_validation.h"
 #include "proto/text_spec.h"
@@ -178,6 +179,19 @@ absl::Status TrainRun::Setup() {
                                spec_.update_threads()));
   state_.set_curriculum_stage(curriculum_.stage());
   if (opt_.resume) RETURN_IF_ERROR(Resume());
+  if (!spec_.init_policy_path().empty() && state_.updates() == 0 &&
+      state_.imitation_rounds() == 0) {
+    ASSIGN_OR_RETURN(const learning::ExportedPolicy init,
+                     ReadExportedPolicy(spec_.init_policy_path()));
+    const absl::Status loaded = agent_->LoadPolicyWeights(init);
+    if (!loaded.ok()) {
+      return absl::Status(loaded.code(),
+                          absl::StrCat("init_policy_path ", spec_.init_policy_path(),
+                                       ": ", loaded.message()));
+    }
+    std::fprintf(stderr, "[train] warm start from %s (%s)\n",
+                 spec_.init_policy_path().c_str(), init.trained_by().c_str());
+  }
   vec_->set_episode_counters(
       std::vector<int64_t>(state_.env_episode_counters().begin(),
                            state_.env_episode_counters().end()));
@@ -568,7 +582,8 @@ absl::Status TrainRun::Run() {
     const std::vector<float> last =
         agent_->Values(vec_->observations(), vec_->num_envs());
     const double t1 = Now();
-    const UpdateStats st = agent_->Update(rollout_, last);
+    const bool value_only = state_.updates() < spec_.init_value_warmup_updates();
+    const UpdateStats st = agent_->Update(rollout_, last, value_only);
     rollout_s_ = t1 - t0, update_s_ = Now() - t1;
     state_.set_updates(state_.updates() + 1);
     ++this_run;
@@ -617,6 +632,16 @@ absl::Status ValidateTrainSpec(const learning::TrainSpec& spec) {
   if (spec.threads() < 0) {
     return absl::InvalidArgumentError(
         absl::StrCat("threads = ", spec.threads(), ": must be >= 0"));
+  }
+  if (spec.init_value_warmup_updates() < 0) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "init_value_warmup_updates = ", spec.init_value_warmup_updates(),
+        ": must be >= 0"));
+  }
+  if (spec.init_value_warmup_updates() > 0 && spec.init_policy_path().empty()) {
+    return absl::InvalidArgumentError(
+        "init_value_warmup_updates is set but init_policy_path is not: there "
+        "is no warm-started policy to keep while the critic warms up");
   }
   return ValidateExperimentSpec(spec.world(), "world");
 }

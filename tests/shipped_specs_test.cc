@@ -119,7 +119,8 @@ INSTANTIATE_TEST_SUITE_P(
     TrainSpecs, ShippedTrainSpecTest,
     testing::Values("train_drl", "train_drl_finetune", "train_drl_protocol",
                     "train_drl_protocol_finetune", "train_rlca", "train_cadrl",
-                    "train_aio", "train_aio_safe", "train_aio_wide_safe", "train_aio_paper"));
+                    "train_aio", "train_aio_safe", "train_aio_wide_safe", "train_aio_paper",
+                    "train_drl_crowd"));
 
 // Every shipped sweep resolves: its base loads, every axis path and value
 // applies, and every point's spec passes the runner's checks.

@@ -90,13 +90,19 @@ std::vector<float> Transpose(const learning::ExportedTensor& w, int out, int in,
 
 }  // namespace
 
-absl::StatusOr<PolicyModel> PolicyModel::Load(const std::string& path) {
+absl::StatusOr<learning::ExportedPolicy> ReadExportedPolicy(
+    const std::string& path) {
   ASSIGN_OR_RETURN(const std::string bytes, ReadFileToString(path));
   learning::ExportedPolicy p;
   if (!p.ParseFromString(bytes)) {
     return absl::DataLossError(absl::StrCat(
         path, ": not a valid exported policy (corrupt or truncated)"));
   }
+  return p;
+}
+
+absl::StatusOr<PolicyModel> PolicyModel::Load(const std::string& path) {
+  ASSIGN_OR_RETURN(const learning::ExportedPolicy p, ReadExportedPolicy(path));
   absl::StatusOr<PolicyModel> m = FromProto(p);
   if (!m.ok()) {
     return absl::Status(m.status().code(),

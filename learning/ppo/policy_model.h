@@ -22,6 +22,10 @@
 
 namespace aio {
 
+// Reads a binary ExportedPolicy file: NotFound / DataLoss naming the file.
+absl::StatusOr<learning::ExportedPolicy> ReadExportedPolicy(
+    const std::string& path);
+
 class PolicyModel {
  public:
   static absl::StatusOr<PolicyModel> FromProto(

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -100,7 +101,8 @@ struct PpoAgent::Impl {
                                       const torch::Tensor& act,
                                       const torch::Tensor& old_logp,
                                       torch::Tensor adv,
-                                      const torch::Tensor& ret);
+                                      const torch::Tensor& ret,
+                                      bool value_only);
 };
 
 PpoAgent::PpoAgent(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -231,7 +233,7 @@ std::vector<float> PpoAgent::Values(const std::vector<float>& raw, int batch) {
 std::vector<double> PpoAgent::Impl::UpdateMinibatch(
     const torch::Tensor& obs, const torch::Tensor& act,
     const torch::Tensor& old_logp, torch::Tensor adv,
-    const torch::Tensor& ret) {
+    const torch::Tensor& ret, bool value_only) {
   if (ppo.normalize_advantages() && adv.size(0) > 1) {
     adv = (adv - adv.mean()) / (adv.std() + 1e-8);
   }
@@ -242,9 +244,20 @@ std::vector<double> PpoAgent::Impl::UpdateMinibatch(
       ClippedSurrogateLoss(logp, old_logp, adv, ppo.clip_range());
   const torch::Tensor vl = ValueLoss(po.value, ret);
   const torch::Tensor loss =
-      pl + ppo.value_coef() * vl - ppo.entropy_coef() * entropy;
+      value_only ? ppo.value_coef() * vl
+                 : pl + ppo.value_coef() * vl - ppo.entropy_coef() * entropy;
   optim->zero_grad();
   loss.backward();
+  if (value_only) {
+    // The value loss reaches the shared scan branches too: keep them (and
+    // so the policy) as they are. Adam moves a parameter whose gradients
+    // have all been zero by nothing.
+    for (auto& item : net->named_parameters()) {
+      if (item.key().rfind("value_", 0) != 0 && item.value().grad().defined()) {
+        item.value().mutable_grad().zero_();
+      }
+    }
+  }
   const double grad_norm =
       torch::nn::utils::clip_grad_norm_(net->parameters(), ppo.max_grad_norm());
   optim->step();
@@ -261,7 +274,8 @@ std::vector<double> PpoAgent::Impl::UpdateMinibatch(
 }
 
 UpdateStats PpoAgent::Update(const Rollout& r,
-                             const std::vector<float>& last_values) {
+                             const std::vector<float>& last_values,
+                             bool value_only) {
   Impl& m = *impl_;
   const GaeResult gae =
       ComputeGae(r.rewards, r.values, r.dones, last_values, r.num_steps,
@@ -291,7 +305,8 @@ UpdateStats PpoAgent::Update(const Rollout& r,
       const std::vector<double> s =
           m.UpdateMinibatch(obs.index_select(0, idx), act.index_select(0, idx),
                             old_logp.index_select(0, idx),
-                            adv.index_select(0, idx), ret.index_select(0, idx));
+                            adv.index_select(0, idx), ret.index_select(0, idx),
+                            value_only);
       for (int i = 0; i < 6; ++i) sums[i] += s[i];
       ++steps;
     }
@@ -506,6 +521,51 @@ learning::ExportedPolicy PpoAgent::ExportPolicy() const {
     out->mutable_values()->Add(p, p + t.numel());
   }
   return e;
+}
+
+absl::Status PpoAgent::LoadPolicyWeights(const learning::ExportedPolicy& p) {
+  Impl& m = *impl_;
+  RETURN_IF_ERROR(CheckCompatible(p.observation(), p.action(), p.network(),
+                                  m.layout, m.action, m.network));
+  absl::StatusOr<RunningNormalizer> normalizer =
+      RunningNormalizer::FromProto(p.normalizer(), m.obs_size);
+  if (!normalizer.ok()) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("the policy's normalizer: ", normalizer.status().message()));
+  }
+  std::map<std::string, const learning::ExportedTensor*> by_name;
+  for (const learning::ExportedTensor& t : p.parameters()) by_name[t.name()] = &t;
+  // Every tensor checked before any is copied: a refused policy leaves the
+  // agent as it was.
+  std::vector<std::pair<torch::Tensor, const learning::ExportedTensor*>> copies;
+  for (const auto& item : m.net->named_parameters()) {
+    const std::string& name = item.key();
+    if (name.rfind("value_", 0) == 0) continue;
+    const auto it = by_name.find(name);
+    if (it == by_name.end()) {
+      return absl::FailedPreconditionError(
+          absl::StrCat("the policy has no parameter ", name));
+    }
+    const std::vector<int64_t> want(item.value().sizes().begin(), item.value().sizes().end());
+    const std::vector<int64_t> have(it->second->shape().begin(), it->second->shape().end());
+    if (want != have || it->second->values_size() != item.value().numel()) {
+      return absl::FailedPreconditionError(
+          absl::StrCat("parameter ", name, ": shape [", absl::StrJoin(have, ","),
+                       "] != [", absl::StrJoin(want, ","), "]"));
+    }
+    copies.emplace_back(item.value(), it->second);
+  }
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& [param, t] : copies) {
+      const torch::Tensor src =
+          torch::from_blob(const_cast<float*>(t->values().data()), param.sizes(), torch::kFloat);
+      param.copy_(src);
+    }
+  }
+  m.normalizer = *std::move(normalizer);
+  m.optim = m.MakeOptimizer(m.net);
+  return absl::OkStatus();
 }
 
 }  // namespace aio

@@ -92,8 +92,12 @@ class PpoAgent {
   // V(s) of raw observations (normalized with the current statistics).
   std::vector<float> Values(const std::vector<float>& raw, int batch);
 
+  // value_only: only the value network (value_mlp, value_out) learns --
+  // warming up a fresh critic under a warm-started policy, which stays as
+  // it is (the shared scan branches included).
   UpdateStats Update(const Rollout& rollout,
-                     const std::vector<float>& last_values);
+                     const std::vector<float>& last_values,
+                     bool value_only = false);
 
   // Supervised learning from a teacher (DAgger, behaviour cloning): `epochs`
   // passes of shuffled minibatches of the cross-entropy between the policy
@@ -113,6 +117,13 @@ class PpoAgent {
 
   // The policy path and normalizer, for PolicyModel (torch-free).
   learning::ExportedPolicy ExportPolicy() const;
+  // Warm start from an exported policy: the policy path (scan branches,
+  // policy MLP and head, the Gaussian's log std) and the observation
+  // normalizer; the value network keeps its initialization and Adam starts
+  // afresh. FailedPrecondition naming the first difference when the
+  // policy's observation, action or network is not this agent's, or a
+  // tensor is missing or of another shape.
+  absl::Status LoadPolicyWeights(const learning::ExportedPolicy& policy);
 
   std::mt19937_64& rng();
 

@@ -207,6 +207,48 @@ TEST(TrainerTest, KilledAndResumedRunWritesTheSameMetricsAsAnUninterruptedOne) {
   EXPECT_EQ(ha->trainer().window_returns_size(), hb->trainer().window_returns_size());
 }
 
+// init_policy_path starts the run from an exported policy: with the critic
+// warming up alone, the policy after the first update is the one loaded.
+TEST(TrainerTest, WarmStartsFromAnExportedPolicy) {
+  learning::TrainSpec spec;
+  ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());
+  const std::string tmp = std::getenv("TEST_TMPDIR");
+  TrainOptions opt;
+  opt.out_dir = tmp + "/first";
+  opt.max_updates = 2;
+  opt.quiet = true;
+  ASSERT_TRUE(Train(spec, opt).ok());
+  absl::StatusOr<learning::ExportedPolicy> first = ReadExportedPolicy(tmp + "/first/policy.pb");
+  ASSERT_TRUE(first.ok()) << first.status();
+
+  learning::TrainSpec warm = spec;
+  warm.set_seed(99);
+  warm.set_init_policy_path(tmp + "/first/policy.pb");
+  warm.set_init_value_warmup_updates(1);
+  opt.out_dir = tmp + "/warm";
+  opt.max_updates = 1;
+  absl::Status s = Train(warm, opt);
+  ASSERT_TRUE(s.ok()) << s;
+  absl::StatusOr<learning::ExportedPolicy> after = ReadExportedPolicy(tmp + "/warm/policy.pb");
+  ASSERT_TRUE(after.ok()) << after.status();
+  ASSERT_EQ(after->parameters_size(), first->parameters_size());
+  for (int i = 0; i < first->parameters_size(); ++i) {
+    EXPECT_EQ(after->parameters(i).SerializeAsString(), first->parameters(i).SerializeAsString())
+        << first->parameters(i).name();
+  }
+
+  // A missing file and a warm-up with nothing to warm up are named.
+  warm.set_init_policy_path(tmp + "/nowhere.pb");
+  opt.out_dir = tmp + "/missing";
+  s = Train(warm, opt);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("nowhere.pb"), std::string::npos) << s;
+  warm.clear_init_policy_path();
+  s = Train(warm, opt);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("init_value_warmup_updates"), std::string::npos) << s;
+}
+
 TEST(TrainerTest, RejectsBadSpec) {
   learning::TrainSpec spec;
   ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());

@@ -298,5 +298,72 @@ TEST(PolicyModelTest, RejectsWrongShapes) {
       << m.status();
 }
 
+// A warm start copies the policy path and the normalizer (the deployed
+// actions are the exported policy's exactly) but not the critic; updates
+// with value_only leave the policy, shared scan branch included, as it was,
+// while the critic learns; a full update then moves the policy.
+TEST(PpoAgentTest, WarmStartCopiesThePolicyAndTheValueWarmUpKeepsIt) {
+  learning::NetworkSpec net = SmallMlp();
+  auto* br = net.add_scan_branches();
+  auto* c = br->add_conv();
+  c->set_channels(4), c->set_kernel(4), c->set_stride(2);
+  br->set_output_size(8);
+  learning::ObservationLayout layout;
+  layout.add_scan_sizes(16);
+  layout.set_feature_size(2);
+  const int obs = 18;
+  learning::PpoSpec ppo;
+  ppo.set_minibatch_size(16);
+  const auto space = Space(learning::ActionSpace::GAUSSIAN, 2);
+  auto teacher = *PpoAgent::Create(ppo, net, layout, space, 1, 1);
+  auto student = *PpoAgent::Create(ppo, net, layout, space, 2, 1);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(0.0f, 2.0f);
+  std::vector<float> raw(obs * 8);
+  for (float& x : raw) x = u(rng);
+  ActOutput out;
+  teacher->Act(raw, 8, false, true, &out);  // moves the teacher's normalizer
+  const learning::ExportedPolicy exported = teacher->ExportPolicy();
+  ASSERT_NE(exported.SerializeAsString(), student->ExportPolicy().SerializeAsString());
+  ASSERT_TRUE(student->LoadPolicyWeights(exported).ok());
+  EXPECT_EQ(student->ExportPolicy().SerializeAsString(), exported.SerializeAsString());
+  EXPECT_NE(student->Values(raw, 8), teacher->Values(raw, 8));  // the critic is its own
+
+  // A rollout with rewards the fresh critic does not predict.
+  Rollout r;
+  r.Resize(8, 2, obs, 2);
+  for (int t = 0; t < 8; ++t) {
+    std::vector<float> two(raw.begin() + obs * (t % 4) * 2, raw.begin() + obs * ((t % 4) * 2 + 2));
+    student->Act(two, 2, false, false, &out);
+    for (int e = 0; e < 2; ++e) {
+      const int i = t * 2 + e;
+      std::copy(out.normalized.begin() + obs * e, out.normalized.begin() + obs * (e + 1),
+                r.observations.begin() + obs * i);
+      r.actions[2 * i] = out.actions[2 * e];
+      r.actions[2 * i + 1] = out.actions[2 * e + 1];
+      r.log_probs[i] = out.log_probs[e];
+      r.values[i] = out.values[e];
+      r.rewards[i] = 5.0f + out.actions[2 * e];
+      r.dones[i] = t % 4 == 3;
+    }
+  }
+  const std::vector<float> values_before = student->Values(raw, 8);
+  for (int k = 0; k < 3; ++k) student->Update(r, {0.0f, 0.0f}, /*value_only=*/true);
+  EXPECT_EQ(student->ExportPolicy().SerializeAsString(), exported.SerializeAsString());
+  EXPECT_NE(student->Values(raw, 8), values_before);
+  student->Update(r, {0.0f, 0.0f});
+  EXPECT_NE(student->ExportPolicy().SerializeAsString(), exported.SerializeAsString());
+
+  // Another network is refused, naming the difference, and changes nothing.
+  learning::NetworkSpec wider = net;
+  wider.set_policy_hidden(0, 64);
+  auto other = *PpoAgent::Create(ppo, wider, layout, space, 3, 1);
+  const std::string before = other->ExportPolicy().SerializeAsString();
+  const absl::Status refused = other->LoadPolicyWeights(exported);
+  ASSERT_EQ(refused.code(), absl::StatusCode::kFailedPrecondition) << refused;
+  EXPECT_NE(refused.message().find("policy_hidden"), std::string::npos) << refused;
+  EXPECT_EQ(other->ExportPolicy().SerializeAsString(), before);
+}
+
 }  // namespace
 }  // namespace aio
