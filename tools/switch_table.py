@@ -7,7 +7,11 @@ original's numbers (data/arena_eval/reference_results.csv) where they exist.
 
 --digits: decimals of the success rates and their intervals (default 2).
 --orig: the original's planners to show beside ours (default its learned
-and rule switches; any of aio_learned, aio_rule, teb, mpc, dwa, drl, rlca).
+and rule switches; any of aio_learned, aio_rule, teb, mpc, dwa, drl, rlca;
+--orig= for none).
+--tables: which tables, of success, collisions, time (mean travel time of
+the successful episodes, as the original reports it), usage (default
+success,collisions,usage).
 """
 import csv
 import sys
@@ -16,8 +20,11 @@ import sys
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     digits = next((int(a.split("=")[1]) for a in sys.argv[1:] if a.startswith("--digits=")), 2)
-    orig = next((a.split("=")[1].split(",") for a in sys.argv[1:] if a.startswith("--orig=")),
+    orig = next(([o for o in a.split("=")[1].split(",") if o]
+                 for a in sys.argv[1:] if a.startswith("--orig=")),
                 ["aio_learned", "aio_rule"])
+    tables = next((a.split("=")[1].split(",") for a in sys.argv[1:] if a.startswith("--tables=")),
+                  ["success", "collisions", "usage"])
     names = {"aio_learned": "learned", "aio_rule": "rule"}
     summary = list(csv.DictReader(open(args[0])))
     planners = args[1:] or list(dict.fromkeys(r["planner"] for r in summary))
@@ -26,9 +33,14 @@ def main():
         ref[(r["map"], r["agents"], r["planner"])] = r
     cells = list(dict.fromkeys((r["map"], r["agents"]) for r in summary))
     rows = {(r["map"], r["agents"], r["planner"]): r for r in summary}
-    for metric, title in (("success_rate", "Success (95% interval) [episodes]"),
-                          ("collisions_per_episode", "Collisions per episode"),
-                          ("planner_usage", "Usage shares")):
+    known = {"success": ("success_rate", "Success (95% interval) [episodes]"),
+             "collisions": ("collisions_per_episode", "Collisions per episode"),
+             "time": ("travel_time_s", "Travel time of the successful episodes (s)"),
+             "usage": ("planner_usage", "Usage shares")}
+    for table in tables:
+        if table not in known:
+            sys.exit(f"--tables: unknown table {table!r} (one of {', '.join(known)})")
+    for metric, title in (known[t] for t in tables):
         print(f"{title}, ours:\n")
         print("| map | agents | " + " | ".join(planners) + "".join(
             f" | orig. {names.get(o, o.upper())}" for o in orig) + " |")
@@ -44,11 +56,14 @@ def main():
                                f"–{float(r['success_rate_hi']):.{digits}f}) [{r['episodes']}]")
                 elif metric == "planner_usage":
                     out.append(r[metric].replace(";", " "))
+                elif metric == "travel_time_s":
+                    out.append(f"{float(r[metric]):.1f}")
                 else:
                     out.append(f"{float(r[metric]):.3f}")
             col = "share_drl" if metric == "planner_usage" else metric
             fmt = (lambda v: f"drl:{float(v):.2f}") if metric == "planner_usage" else (
-                lambda v: f"{float(v):.2f}")
+                (lambda v: f"{float(v):.1f}") if metric == "travel_time_s" else (
+                    lambda v: f"{float(v):.2f}"))
             for o in orig:
                 # The original's rule switch is reported per map type only.
                 r = ref.get((m, "" if o == "aio_rule" else a, o))
