@@ -46,14 +46,42 @@ COLOURS = {"teb": "#1f77b4", "drl": "#d62728", "mpc": "#2ca02c",
            "dwa": "#9467bd", "rlca": "#ff7f0e", "cadrl": "#8c564b",
            "straight_line": "#7f7f7f", "aio_rule": "#e7298a",
            "aio_oracle": "#e6ab02", "aio_random": "#999999",
-           "aio_rule_wide": "#17becf", "aio_rule_mpc": "#1b9e77"}
-FALLBACK = ["#bcbd22", "#393b79", "#e377c2", "#637939"]
+           "aio_rule_wide": "#17becf", "aio_rule_mpc": "#1b9e77",
+           "aio_learned": "#6a3d9a", "aio_learned_wide": "#b15928"}
+FALLBACK = ["#bcbd22", "#393b79", "#e377c2", "#637939", "#8dd3c7", "#fb8072",
+            "#80b1d3", "#fdb462", "#b3de69", "#bc80bd", "#ccebc5", "#ffed6f"]
 
 
-def colour(name, _cache={}):
+_TAKEN = {}  # name -> colour, for the names of this plotting run
+
+
+def claim_colours(names):
+    """Fixes the colours of a run's rows up front: known names keep theirs,
+    the others take the colour of the longest known name they extend if no
+    row has it, else a fallback colour — so teb_safe_dodge is blue unless
+    the run also has a `teb` row."""
+    for n in names:
+        if n in COLOURS:
+            _TAKEN[n] = COLOURS[n]
+    for n in names:
+        colour(n)
+
+
+def colour(name, _cache=_TAKEN):
+    """A planner's colour: its own, else that of the longest known name it
+    extends (teb_safe_dodge: teb's) unless another row took that one first,
+    else the next fallback colour."""
     if name in COLOURS:
         return COLOURS[name]
-    return _cache.setdefault(name, FALLBACK[len(_cache) % len(FALLBACK)])
+    if name not in _cache:
+        base = max((k for k in COLOURS if name.startswith(k + "_")), key=len, default=None)
+        taken = set(_cache.values())
+        if base is not None and COLOURS[base] not in taken:
+            _cache[name] = COLOURS[base]
+        else:
+            free = [c for c in FALLBACK if c not in taken]
+            _cache[name] = free[0] if free else FALLBACK[len(_cache) % len(FALLBACK)]
+    return _cache[name]
 
 
 def workspace_path(path):
@@ -528,8 +556,9 @@ def main():
     os.makedirs(out_dir, exist_ok=True)
     print(f"plots of the {kind} -> {out_dir}")
     if kind == "run":
-        plot_trajectories(run, root, out_dir)
         summary = read_csv(os.path.join(run, "summary.csv"))
+        claim_colours(list(dict.fromkeys(r["planner"] for r in summary)))
+        plot_trajectories(run, root, out_dir)
         counts = {}
         for r in summary:
             counts.setdefault(r["map"], set()).add(r["agents"])
