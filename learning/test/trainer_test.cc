@@ -49,6 +49,15 @@ constexpr char kSpec[] = R"pb(
   }
 )pb";
 
+// Options for a quiet run of at most `max_updates` updates into `out_dir`.
+TrainOptions QuietRun(const std::string& out_dir, int max_updates) {
+  TrainOptions opt;
+  opt.out_dir = out_dir;
+  opt.max_updates = max_updates;
+  opt.quiet = true;
+  return opt;
+}
+
 int CountLines(const std::string& path) {
   std::ifstream in(path);
   int n = 0;
@@ -171,10 +180,7 @@ TEST(TrainerTest, KilledAndResumedRunWritesTheSameMetricsAsAnUninterruptedOne) {
   // across rollouts and checkpoints.
   spec.mutable_world()->mutable_timing()->set_episode_time_limit_s(20);
   const std::string tmp = std::getenv("TEST_TMPDIR");
-  TrainOptions whole;
-  whole.out_dir = tmp + "/whole";
-  whole.max_updates = 6;
-  whole.quiet = true;
+  TrainOptions whole = QuietRun(tmp + "/whole", 6);
   ASSERT_TRUE(Train(spec, whole).ok());
 
   TrainOptions killed = whole;
@@ -213,10 +219,7 @@ TEST(TrainerTest, WarmStartsFromAnExportedPolicy) {
   learning::TrainSpec spec;
   ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());
   const std::string tmp = std::getenv("TEST_TMPDIR");
-  TrainOptions opt;
-  opt.out_dir = tmp + "/first";
-  opt.max_updates = 2;
-  opt.quiet = true;
+  TrainOptions opt = QuietRun(tmp + "/first", 2);
   ASSERT_TRUE(Train(spec, opt).ok());
   absl::StatusOr<learning::ExportedPolicy> first = ReadExportedPolicy(tmp + "/first/policy.pb");
   ASSERT_TRUE(first.ok()) << first.status();
