@@ -375,6 +375,11 @@ float NavEnv::ControlStepReward(const Twist& cmd, const Vec2& prev_position,
       ranges.empty() ? 1e9 : *std::min_element(ranges.begin(), ranges.end());
   const bool unsafe = min_beam - robot_.radius_m < r.safe_clearance_m();
   if (unsafe) reward += r.safe_distance_penalty();
+  if (r.idle_penalty() != 0 && std::abs(cmd.v) < r.idle_speed_mps()) {
+    const auto& all = world.scan().ranges;
+    const double nearest = all.empty() ? 1e9 : *std::min_element(all.begin(), all.end());
+    if (nearest - robot_.radius_m > r.idle_clearance_m()) reward += r.idle_penalty();
+  }
   if (world.collision_count() > prev_collisions) reward += r.collision();
   if (r.plan_distance_reward_factor() != 0 ||
       r.plan_distance_penalty_factor() != 0 || r.plan_follow_factor() != 0) {

@@ -116,6 +116,35 @@ TEST(VecEnvTest, ObservationLayoutAndEpisodeCounters) {
   EXPECT_GT(o[90], 0.0f);
 }
 
+// Idling in the open costs idle_penalty per control step; moving does not.
+TEST(VecEnvTest, IdlePenaltyChargesStandingStillInTheOpen) {
+  learning::TrainSpec spec = Spec();
+  spec.mutable_reward()->set_safe_distance_penalty(0.0);
+  spec.mutable_reward()->set_idle_penalty(-0.5);
+  spec.mutable_reward()->set_idle_clearance_m(0.0);  // anything not touching
+  auto vec = VecEnv::Create(spec, 2, 1);
+  ASSERT_TRUE(vec.ok()) << vec.status();
+  ASSERT_TRUE((*vec)->ResetAll(0).ok());
+  std::vector<EnvStepInfo> infos;
+  const std::vector<float> still(4, 0.0f);
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_TRUE((*vec)->Step(still, 0, &infos).ok());
+    EXPECT_FLOAT_EQ(infos[0].reward, -0.5f) << "step " << k;
+    EXPECT_FLOAT_EQ(infos[1].reward, -0.5f) << "step " << k;
+  }
+  const std::vector<float> ahead = {1.0f, 0.0f, 1.0f, 0.0f};  // full speed
+  ASSERT_TRUE((*vec)->Step(ahead, 0, &infos).ok());
+  ASSERT_TRUE((*vec)->Step(ahead, 0, &infos).ok());
+  EXPECT_NE(infos[0].reward, -0.5f);
+  EXPECT_GT(infos[0].reward, -0.5f + 1e-3f);
+  spec.mutable_reward()->set_idle_penalty(0.0);
+  auto calm = VecEnv::Create(spec, 2, 1);
+  ASSERT_TRUE(calm.ok()) << calm.status();
+  ASSERT_TRUE((*calm)->ResetAll(0).ok());
+  ASSERT_TRUE((*calm)->Step(still, 0, &infos).ok());
+  EXPECT_FLOAT_EQ(infos[0].reward, 0.0f);
+}
+
 TEST(VecEnvTest, RejectsBadSpec) {
   learning::TrainSpec spec = Spec();
   spec.mutable_action()->set_control_steps_per_decision(0);

@@ -176,6 +176,39 @@ std::optional<SafetyDecision> Dodge(const planning::SafetyFilterConfig& config,
   return std::nullopt;
 }
 
+// Crossing behind (CrossBehindConfig): the slower command (same arc) that
+// lets the people walking across the way pass in front, or nullopt when
+// the planned command keeps clear of them, when standing still does not
+// keep clear either (then it is the dodge's or the one-second check's
+// business), or when the robot is not driving forward.
+std::optional<Twist> CrossBehind(const planning::SafetyFilterConfig& config,
+                                 const std::vector<Disc>& discs, const Twist& command) {
+  const planning::CrossBehindConfig& cb = config.cross_behind();
+  if (!(command.v > 0.0)) return std::nullopt;
+  std::vector<Disc> moving;
+  double now = kInf;  // the people's clearance now
+  for (const Disc& d : discs) {
+    now = std::min(now, d.position.norm() - d.radius);
+    if (d.velocity.norm() >= cb.min_speed_mps()) moving.push_back(d);
+  }
+  if (moving.empty()) return std::nullopt;
+  const double threshold = std::min(config.min_clearance_m(), now) - kSlack;
+  const std::vector<Vec2> no_returns;  // walls: the one-second check's
+  const double h = cb.horizon_s();
+  if (RolloutClearance(config, h, command, no_returns, moving) >= threshold) return std::nullopt;
+  if (RolloutClearance(config, h, Twist{0.0, 0.0}, no_returns, discs) < threshold) {
+    return std::nullopt;
+  }
+  std::vector<double> scales(cb.speed_scales().begin(), cb.speed_scales().end());
+  if (scales.empty()) scales = {0.5, 0.25, 0.0};
+  std::sort(scales.rbegin(), scales.rend());
+  for (double s : scales) {
+    const Twist slower{s * command.v, command.w};
+    if (RolloutClearance(config, h, slower, no_returns, discs) >= threshold) return slower;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 absl::Status CheckSafetyFilterConfig(const planning::SafetyFilterConfig& config) {
@@ -221,6 +254,21 @@ absl::Status CheckSafetyFilterConfig(const planning::SafetyFilterConfig& config)
   for (double s : config.speed_scales()) {
     if (!(s >= 0.0 && s < 1.0)) return bad("speed_scales[]", s, "in [0, 1)");
   }
+  if (config.has_cross_behind()) {
+    const planning::CrossBehindConfig& c = config.cross_behind();
+    if (!(c.horizon_s() >= config.step_s()) || !std::isfinite(c.horizon_s())) {
+      return bad("cross_behind.horizon_s", c.horizon_s(), ">= step_s");
+    }
+    if (!(c.min_speed_mps() >= 0.0) || !std::isfinite(c.min_speed_mps())) {
+      return bad("cross_behind.min_speed_mps", c.min_speed_mps(), ">= 0");
+    }
+    if (!(c.max_wait_s() > 0.0)) {
+      return bad("cross_behind.max_wait_s", c.max_wait_s(), "> 0");
+    }
+    for (double s : c.speed_scales()) {
+      if (!(s >= 0.0 && s < 1.0)) return bad("cross_behind.speed_scales[]", s, "in [0, 1)");
+    }
+  }
   return absl::OkStatus();
 }
 
@@ -228,7 +276,8 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
                              const RobotModel& robot, const Pose2& pose,
                              const Scan& scan,
                              const std::vector<DynamicObstacle>& obstacles,
-                             const Twist& command, const FilterHints& hints) {
+                             const Twist& planned, const FilterHints& hints) {
+  Twist command = planned;
   const double horizon =
       config.has_dodge() ? std::max(config.horizon_s(), config.dodge().horizon_s())
                          : config.horizon_s();
@@ -254,12 +303,25 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
   };
   if (config.has_dodge()) {
     if (std::optional<SafetyDecision> dodge =
-            Dodge(config, robot, returns, discs, threshold, command, hints)) {
+            Dodge(config, robot, returns, discs, threshold, planned, hints)) {
       return *dodge;
     }
   }
+  // Crossing behind: the slower command stands in for the planned one.
+  bool waited = false;
+  if (config.has_cross_behind() && hints.allow_cross_behind) {
+    if (std::optional<Twist> slower = CrossBehind(config, discs, planned)) {
+      command = *slower;
+      waited = true;
+    }
+  }
+  auto done = [&](SafetyDecision d) {
+    d.waited = waited;
+    d.intervened = d.intervened || waited;
+    return d;
+  };
   SafetyDecision decision{command, false, 0.0, std::nullopt};
-  if (admissible(command, &decision.clearance_m)) return decision;
+  if (admissible(command, &decision.clearance_m)) return done(decision);
 
   std::vector<double> scales(config.speed_scales().begin(), config.speed_scales().end());
   if (scales.empty()) scales = {0.75, 0.5, 0.25, 0.0};
@@ -270,7 +332,7 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
     // Slower along the same arc: the smallest change to what was planned.
     const Twist slower{s * command.v, command.w};
     double clearance = 0.0;
-    if (admissible(slower, &clearance)) return {slower, true, clearance};
+    if (admissible(slower, &clearance)) return done({slower, true, clearance});
     tried.emplace_back(slower, clearance);
   }
   const size_t scaled = tried.size();
@@ -303,7 +365,7 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
     }
     if (clearance > clearest.clearance_m + 1e-9) clearest = {c, true, clearance};
   }
-  return nearest_change < kInf ? nearest : clearest;
+  return done(nearest_change < kInf ? nearest : clearest);
 }
 
 SafetyFilteredPlanner::SafetyFilteredPlanner(
@@ -316,6 +378,8 @@ std::unique_ptr<LocalPlanner> SafetyFilteredPlanner::Clone() const {
   auto copy = std::make_unique<SafetyFilteredPlanner>(inner_->Clone(), config_);
   copy->interventions_ = interventions_;
   copy->dodge_heading_world_ = dodge_heading_world_;
+  copy->waiting_since_s_ = waiting_since_s_;
+  copy->no_wait_until_s_ = no_wait_until_s_;
   return copy;
 }
 
@@ -337,8 +401,18 @@ LocalPlanResult SafetyFilteredPlanner::DoPlan(const LocalPlanInput& input) {
   if (dodge_heading_world_) {
     hints.dodge_heading_rad = WrapAngle(*dodge_heading_world_ - input.pose.theta);
   }
+  hints.allow_cross_behind = input.time_s >= no_wait_until_s_;
   const SafetyDecision decision = FilterCommand(config_, robot(), input.pose, *input.scan,
                                                 *input.obstacles, result.command, hints);
+  if (!decision.waited) {
+    waiting_since_s_.reset();
+  } else if (!waiting_since_s_) {
+    waiting_since_s_ = input.time_s;
+  } else if (input.time_s - *waiting_since_s_ >= config_.cross_behind().max_wait_s()) {
+    // Nobody waits forever: go on without waiting for as long.
+    no_wait_until_s_ = input.time_s + config_.cross_behind().max_wait_s();
+    waiting_since_s_.reset();
+  }
   dodge_heading_world_.reset();
   if (decision.dodge_heading_rad) {
     dodge_heading_world_ = WrapAngle(*decision.dodge_heading_rad + input.pose.theta);

@@ -9,7 +9,9 @@
 // the velocity window nearest the planned one is taken, and when there is
 // none (someone walks into the robot), the one keeping the largest
 // clearance. With `dodge {}` it also steps out of the way of people who
-// walk into the robot, seen a few seconds ahead (DodgeConfig).
+// walk into the robot, seen a few seconds ahead (DodgeConfig); with
+// `cross_behind {}` it slows down or waits for people crossing the way
+// (CrossBehindConfig).
 //
 // Turned on per planner by `safety {}` in its LocalPlannerConfig; the
 // registry (local_planner_registry.cc) wraps the built planner. The
@@ -43,6 +45,9 @@ struct SafetyDecision {
   // Set when the command is a dodge's (config.dodge): the direction it
   // drives off in, robot frame.
   std::optional<double> dodge_heading_rad;
+  // The command was slowed down (or stopped) to let someone cross first
+  // (config.cross_behind).
+  bool waited = false;
 };
 
 // What the caller knows beyond the scan and the people (robot frame).
@@ -53,6 +58,9 @@ struct FilterHints {
   // into the current robot frame): kept while it keeps clear, so that the
   // robot does not swing between directions.
   std::optional<double> dodge_heading_rad;
+  // False: do not wait for people crossing (config.cross_behind) in this
+  // call; the planner clears it after max_wait_s of waiting.
+  bool allow_cross_behind = true;
 };
 
 // The filter itself, on robot-frame data: `scan` in the robot frame, and
@@ -62,7 +70,7 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
                              const RobotModel& robot, const Pose2& pose,
                              const Scan& scan,
                              const std::vector<DynamicObstacle>& obstacles,
-                             const Twist& command, const FilterHints& hints = {});
+                             const Twist& planned, const FilterHints& hints = {});
 
 class SafetyFilteredPlanner : public LocalPlanner {
  public:
@@ -73,6 +81,8 @@ class SafetyFilteredPlanner : public LocalPlanner {
   void Reset() override {
     inner_->Reset();
     dodge_heading_world_.reset();
+    waiting_since_s_.reset();
+    no_wait_until_s_ = -1e300;
   }
   void Reseed(uint64_t episode_seed) override { inner_->Reseed(episode_seed); }
   std::unique_ptr<LocalPlanner> Clone() const override;
@@ -89,6 +99,10 @@ class SafetyFilteredPlanner : public LocalPlanner {
   int64_t interventions_ = 0;
   // The dodge under way, world frame (heading), if any.
   std::optional<double> dodge_heading_world_;
+  // Crossing behind (config.cross_behind): since when the robot has been
+  // waiting, and until when it does not wait again after max_wait_s.
+  std::optional<double> waiting_since_s_;
+  double no_wait_until_s_ = -1e300;
 };
 
 }  // namespace aio

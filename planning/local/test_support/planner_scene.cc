@@ -281,11 +281,19 @@ absl::StatusOr<UnmappedBoxRun> DriveAroundUnmappedBox(LocalPlanner* planner,
   return run;
 }
 
-absl::StatusOr<OvertakingRun> OvertakenByPedestrian(LocalPlanner* planner,
-                                                    int max_steps) {
-  ASSIGN_OR_RETURN(PlannerScene scene, MakeScene(MakeEmptyGrid(160, 60, 0.1, true),
-                                                 {5.0, 3.0, 0.0}, {14.0, 3.0, 0.0}));
-  scene.obstacles = {{{0.8, 3.0}, {1.0, 0.0}, 0.3}};
+namespace {
+
+// Drives `planner` closed loop in an empty room of `cells_x` x `cells_y`
+// 0.1 m cells with one pedestrian, until within 0.3 m of the goal or
+// max_steps.
+absl::StatusOr<OvertakingRun> DriveWithPedestrian(LocalPlanner* planner, int cells_x,
+                                                  int cells_y, const Pose2& start,
+                                                  const Pose2& goal,
+                                                  const DynamicObstacle& person,
+                                                  int max_steps) {
+  ASSIGN_OR_RETURN(PlannerScene scene,
+                   MakeScene(MakeEmptyGrid(cells_x, cells_y, 0.1, true), start, goal));
+  scene.obstacles = {person};
   scene.Rescan();
   OvertakingRun run;
   run.min_clearance_m = 1e9;
@@ -300,6 +308,19 @@ absl::StatusOr<OvertakingRun> OvertakenByPedestrian(LocalPlanner* planner,
   }
   run.goal_distance_m = Distance(scene.pose, scene.goal);
   return run;
+}
+
+}  // namespace
+
+absl::StatusOr<OvertakingRun> OvertakenByPedestrian(LocalPlanner* planner,
+                                                    int max_steps) {
+  return DriveWithPedestrian(planner, 160, 60, {5.0, 3.0, 0.0}, {14.0, 3.0, 0.0},
+                             {{0.8, 3.0}, {1.0, 0.0}, 0.3}, max_steps);
+}
+
+absl::StatusOr<OvertakingRun> CrossedByPedestrian(LocalPlanner* planner, int max_steps) {
+  return DriveWithPedestrian(planner, 160, 120, {3.0, 6.0, 0.0}, {12.0, 6.0, 0.0},
+                             {{4.5, 1.0}, {0.0, 1.0}, 0.3}, max_steps);
 }
 
 }  // namespace test_support

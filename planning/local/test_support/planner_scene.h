@@ -99,6 +99,12 @@ struct OvertakingRun {
 absl::StatusOr<OvertakingRun> OvertakenByPedestrian(LocalPlanner* planner,
                                                     int max_steps = 600);
 
+// The "pedestrian crossing the way" check: a 16 x 12 m room, the robot
+// driving the straight path from (3, 6) to (12, 6) while a pedestrian
+// (r 0.3 m) walks across it at 1 m/s from (4.5, 1), ignoring the robot:
+// at full speed the two meet at (4.5, 6) after 5 s. The same loop.
+absl::StatusOr<OvertakingRun> CrossedByPedestrian(LocalPlanner* planner, int max_steps = 600);
+
 struct BenchmarkSceneOptions {
   // ROS map (YAML + PNG); empty = a synthetic 101x101 corridor grid.
   std::string map_yaml = "data/arena_eval/maps/eval_indoor/map.yaml";

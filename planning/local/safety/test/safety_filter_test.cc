@@ -31,11 +31,13 @@ PlannerScene BoxRoom() {
   return *std::move(scene);
 }
 
-std::unique_ptr<LocalPlanner> StraightLine(bool safety, bool dodge = false) {
+std::unique_ptr<LocalPlanner> StraightLine(bool safety, bool dodge = false,
+                                           bool cross_behind = false) {
   proto::LocalPlannerConfig config;
   config.mutable_straight_line();
   if (safety) config.mutable_safety();
   if (dodge) config.mutable_safety()->mutable_dodge();
+  if (cross_behind) config.mutable_safety()->mutable_cross_behind();
   absl::StatusOr<std::unique_ptr<LocalPlanner>> planner =
       CreateLocalPlanner(config, RobotModel{});
   EXPECT_TRUE(planner.ok()) << planner.status();
@@ -164,6 +166,81 @@ TEST(SafetyFilterTest, DodgeIgnoresAStandingPerson) {
   EXPECT_EQ(a.command.w, b.command.w);
 }
 
+// A person at 1 m/s crosses the robot's line where the two would meet.
+// Behind the one-second filter the robot drives on until the person is
+// upon it (the robot standing still is not in the person's way, so the
+// dodge starts only once it is); crossing behind, it waits short of the
+// crossing with the filter's full margin (0.45 m from its centre to the
+// person: 0.15 m footprint to surface), lets the person pass and drives on
+// to the goal.
+TEST(SafetyFilterTest, CrossBehindLetsAPersonPassInFront) {
+  std::unique_ptr<LocalPlanner> plain = StraightLine(true);
+  absl::StatusOr<test_support::OvertakingRun> caught =
+      test_support::CrossedByPedestrian(plain.get());
+  ASSERT_TRUE(caught.ok()) << caught.status();
+  EXPECT_LT(caught->min_clearance_m, 0.1);
+  for (bool dodge : {false, true}) {
+    std::unique_ptr<LocalPlanner> waiting = StraightLine(true, dodge, true);
+    absl::StatusOr<test_support::OvertakingRun> run =
+        test_support::CrossedByPedestrian(waiting.get());
+    ASSERT_TRUE(run.ok()) << run.status();
+    EXPECT_GT(run->min_clearance_m, 0.14) << "dodge " << dodge;
+    EXPECT_LT(run->goal_distance_m, 0.3) << "dodge " << dodge;
+    EXPECT_GT(dynamic_cast<SafetyFilteredPlanner*>(waiting.get())->interventions(), 0);
+  }
+}
+
+// Waiting has a limit: someone standing in the way is left to the
+// one-second check, and after max_wait_s of waiting the robot goes on.
+TEST(SafetyFilterTest, CrossBehindWaitsOnlyForMovingPeopleAndNotForever) {
+  PlannerScene scene = BoxRoom();
+  scene.pose = Pose2{1.5, 3.0, 0.0};
+  scene.Rescan();
+  planning::SafetyFilterConfig config;
+  config.mutable_cross_behind();
+  std::vector<DynamicObstacle> people(1);
+  people[0].position = Vec2(2.5, 1.5);  // crossing 1 m ahead at 1 m/s
+  people[0].velocity = Vec2(0.0, 1.0);
+  people[0].radius = 0.3;
+  const Twist ahead{0.3, 0.0};
+  const SafetyDecision crossing =
+      FilterCommand(config, RobotModel{}, scene.pose, scene.scan, people, ahead);
+  EXPECT_TRUE(crossing.waited);
+  EXPECT_TRUE(crossing.intervened);
+  EXPECT_LT(crossing.command.v, 0.3);
+
+  people[0].velocity = Vec2(0.0, 0.0);  // standing 1.5 m off the line
+  const SafetyDecision standing =
+      FilterCommand(config, RobotModel{}, scene.pose, scene.scan, people, ahead);
+  EXPECT_FALSE(standing.waited);
+  EXPECT_FALSE(standing.intervened);
+
+  // Closed loop with the person crossing forever (re-placed each call): the
+  // robot waits max_wait_s, then goes on without waiting for as long.
+  proto::LocalPlannerConfig pc;
+  pc.mutable_straight_line();
+  pc.mutable_safety()->mutable_cross_behind()->set_max_wait_s(2.0);
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> planner = CreateLocalPlanner(pc, RobotModel{});
+  ASSERT_TRUE(planner.ok()) << planner.status();
+  int waited = 0, first_go = -1;
+  for (int step = 0; step < 40; ++step) {
+    scene.obstacles = {{{scene.pose.x + 1.0, 1.5}, {0.0, 1.0}, 0.3}};
+    scene.time_s = 0.1 * step;
+    absl::StatusOr<LocalPlanResult> result = (*planner)->Plan(scene.Input());
+    ASSERT_TRUE(result.ok()) << result.status();
+    if (result->command.v < 0.2) {
+      ++waited;
+    } else if (first_go < 0) {
+      first_go = step;
+    }
+    scene.pose.x += 0.1 * result->command.v;
+    scene.Rescan();
+  }
+  EXPECT_GE(first_go, 19);  // 2 s of waiting at 10 Hz
+  EXPECT_LE(first_go, 22);
+  EXPECT_EQ(waited, first_go);  // then it went on, for the rest
+}
+
 TEST(SafetyFilterTest, BadConfigNamesTheField) {
   proto::LocalPlannerConfig config;
   config.mutable_straight_line();
@@ -181,6 +258,11 @@ TEST(SafetyFilterTest, BadConfigNamesTheField) {
   config.mutable_safety()->mutable_dodge()->set_headings(2);
   EXPECT_NE(CreateLocalPlanner(config, RobotModel{}).status().message().find(
                 "safety.dodge.headings = 2"),
+            std::string::npos);
+  config.mutable_safety()->clear_dodge();
+  config.mutable_safety()->mutable_cross_behind()->set_max_wait_s(0.0);
+  EXPECT_NE(CreateLocalPlanner(config, RobotModel{}).status().message().find(
+                "safety.cross_behind.max_wait_s = 0"),
             std::string::npos);
 }
 
