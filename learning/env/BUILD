@@ -101,7 +101,10 @@ cc_test(
 cc_test(
     name = "drl_model_compat_test",
     srcs = ["test/drl_model_compat_test.cc"],
-    data = ["//learning/models/drl:drl_policy"],
+    data = [
+        "//learning/models/drl:drl_crowd_policy",
+        "//learning/models/drl:drl_policy",
+    ],
     deps = [
         ":agent_io",
         "//learning/ppo:policy_model",

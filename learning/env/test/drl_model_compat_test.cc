@@ -1,7 +1,8 @@
-// The shipped DRL model (learning/models/drl/drl_policy.pb, written before
-// scan_history_frames / nearest_agents existed) still resolves to the same
-// observation: one 360-beam scan + subgoal + last command, and the
-// observation agent_io builds for it is exactly that vector.
+// The shipped DRL models (learning/models/drl/drl_policy.pb, written before
+// scan_history_frames / nearest_agents existed, and drl_crowd_policy.pb,
+// fine-tuned from it) resolve to the same observation: one 360-beam scan +
+// subgoal + last command, and the observation agent_io builds for them is
+// exactly that vector.
 #include <cmath>
 
 #include "gtest/gtest.h"
@@ -11,8 +12,10 @@
 namespace aio {
 namespace {
 
-TEST(DrlModelCompatTest, ShippedModelLayoutAndObservationUnchanged) {
-  auto model = PolicyModel::Load("learning/models/drl/drl_policy.pb");
+class DrlModelCompatTest : public testing::TestWithParam<const char*> {};
+
+TEST_P(DrlModelCompatTest, ShippedModelLayoutAndObservationUnchanged) {
+  auto model = PolicyModel::Load(GetParam());
   ASSERT_TRUE(model.ok()) << model.status();
   const learning::ObservationSpec& spec = model->observation_spec();
   EXPECT_EQ(spec.scan_history_frames(), 1);
@@ -46,6 +49,10 @@ TEST(DrlModelCompatTest, ShippedModelLayoutAndObservationUnchanged) {
   EXPECT_EQ(a[0], b[0]);
   EXPECT_EQ(a[1], b[1]);
 }
+
+INSTANTIATE_TEST_SUITE_P(ShippedModels, DrlModelCompatTest,
+                         testing::Values("learning/models/drl/drl_policy.pb",
+                                         "learning/models/drl/drl_crowd_policy.pb"));
 
 }  // namespace
 }  // namespace aio

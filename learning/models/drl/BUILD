@@ -7,6 +7,12 @@ filegroup(
     srcs = ["drl_policy.pb"],
 )
 
+# The fine-tune in the arena cells' crowds (experiments/specs/train_drl_crowd.textproto).
+filegroup(
+    name = "drl_crowd_policy",
+    srcs = ["drl_crowd_policy.pb"],
+)
+
 exports_files([
     "arena_eval.textproto",
     "train_spec.textproto",
