@@ -7,4 +7,10 @@ filegroup(
     srcs = ["rlca_policy.pb"],
 )
 
+# The fine-tune in the arena cells' crowds (experiments/specs/train_rlca_crowd.textproto).
+filegroup(
+    name = "rlca_crowd_policy",
+    srcs = ["rlca_crowd_policy.pb"],
+)
+
 exports_files(["train_spec.textproto"])

@@ -16,8 +16,12 @@ cc_library(
     name = "drl_planner",
     srcs = ["drl_planner.cc"],
     hdrs = ["drl_planner.h"],
-    # The shipped model, so that `drl {}` works with the default model_path.
-    data = ["//learning/models/drl:drl_policy"],
+    # The shipped models: `drl {}` (the default model_path) and the crowd
+    # fine-tune that specs name by its path.
+    data = [
+        "//learning/models/drl:drl_crowd_policy",
+        "//learning/models/drl:drl_policy",
+    ],
     alwayslink = True,
     deps = [
         ":drl_config_cc_proto",

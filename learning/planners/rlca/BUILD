@@ -31,7 +31,10 @@ cc_library(
     srcs = ["rlca_planner.cc"],
     hdrs = ["rlca_planner.h"],
     # The shipped model, so that `rlca {}` works with the default model_path.
-    data = ["//learning/models/rlca:rlca_policy"],
+    data = [
+        "//learning/models/rlca:rlca_crowd_policy",
+        "//learning/models/rlca:rlca_policy",
+    ],
     alwayslink = True,
     deps = [
         ":rlca_config_cc_proto",

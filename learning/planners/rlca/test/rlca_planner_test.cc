@@ -154,8 +154,11 @@ TEST(RlcaPlannerTest, ClearErrorsForBadConfigs) {
   EXPECT_NE(s.status().message().find("rlca.safety"), std::string::npos);
 }
 
-TEST(RlcaPlannerTest, ShippedModelLoadsAndCommandsWithinLimits) {
-  auto planner = CreateLocalPlanner(Config(""), RobotModel());
+// Both shipped models: `rlca {}` (rlca_policy.pb) and the crowd fine-tune.
+class ShippedRlcaModelTest : public testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedRlcaModelTest, LoadsAndCommandsWithinLimits) {
+  auto planner = CreateLocalPlanner(Config(GetParam()), RobotModel());
   ASSERT_TRUE(planner.ok()) << planner.status();
   test_support::LearnedPlannerInput f;
   const RobotModel robot;
@@ -172,6 +175,9 @@ TEST(RlcaPlannerTest, ShippedModelLoadsAndCommandsWithinLimits) {
     EXPECT_LE(std::abs(r->command.w), robot.w_max_radps + 1e-9);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, ShippedRlcaModelTest,
+                         testing::Values("", "learning/models/rlca/rlca_crowd_policy.pb"));
 
 }  // namespace
 }  // namespace aio
