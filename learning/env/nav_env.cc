@@ -376,8 +376,12 @@ float NavEnv::ControlStepReward(const Twist& cmd, const Vec2& prev_position,
   const bool unsafe = min_beam - robot_.radius_m < r.safe_clearance_m();
   if (unsafe) reward += r.safe_distance_penalty();
   if (r.idle_penalty() != 0 && std::abs(cmd.v) < r.idle_speed_mps()) {
+    // Every beam of the lidar scan, the safe-distance term's own when it is
+    // not on the dynamic scan.
     const auto& all = world.scan().ranges;
-    const double nearest = all.empty() ? 1e9 : *std::min_element(all.begin(), all.end());
+    const double nearest = !r.safe_distance_dynamic_only() ? min_beam
+                           : all.empty() ? 1e9
+                                         : *std::min_element(all.begin(), all.end());
     if (nearest - robot_.radius_m > r.idle_clearance_m()) reward += r.idle_penalty();
   }
   if (world.collision_count() > prev_collisions) reward += r.collision();
