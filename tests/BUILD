@@ -51,6 +51,7 @@ cc_test(
         "//data:arena_eval",
         "//learning/models/aio:teb_drl",
         "//learning/models/aio:teb_drl_safe",
+        "//learning/models/aio:teb_drl_crowd",
         "//learning/models/aio:wide_safe",
         "//learning/models/drl:drl_policy",
         "//learning/models/rlca:rlca_policy",

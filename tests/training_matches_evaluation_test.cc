@@ -192,5 +192,17 @@ TEST(TrainingMatchesEvaluation, WideSwitchTrainedBehindTheFilterIsIdentical) {
       "learning/models/aio/wide_safe/switch_policy.pb");
 }
 
+// The pair trained with the DRL fine-tuned in crowds as its DRL candidate,
+// without any filter, deployed as the evaluation runs it.
+TEST(TrainingMatchesEvaluation, SwitchOverTheCrowdDrlIsIdentical) {
+  ExpectSameEpisode(
+      "name: \"aio_learned_teb_drl_crowd\" aio { switch { learned { model_path: "
+      "\"learning/models/aio/teb_drl_crowd/switch_policy.pb\" } } "
+      "candidates { teb { evasion { horizon_s: 5 } } } candidates { drl { "
+      "model_path: \"learning/models/drl/drl_crowd_policy.pb\" } } }",
+      5, "kind: SWITCH scan_beams: 90 include_velocity: true",
+      "learning/models/aio/teb_drl_crowd/switch_policy.pb");
+}
+
 }  // namespace
 }  // namespace aio

@@ -22,6 +22,7 @@ cc_library(
     data = [
         "//learning/models/aio:teb_drl",
         "//learning/models/aio:teb_drl_safe",
+        "//learning/models/aio:teb_drl_crowd",
         "//learning/models/aio:wide_safe",
     ],
     alwayslink = True,

@@ -28,6 +28,17 @@ filegroup(
     srcs = ["wide_safe/switch_policy.pb"],
 )
 
+# TEB + the DRL fine-tuned in crowds (learning/models/drl/drl_crowd_policy.pb),
+# trained without any filter (experiments/specs/train_aio_drl_crowd.textproto):
+# `planners { aio { switch { learned { model_path:
+# "learning/models/aio/teb_drl_crowd/switch_policy.pb" } } candidates { teb {
+# evasion { horizon_s: 5 } } } candidates { drl { model_path:
+# "learning/models/drl/drl_crowd_policy.pb" } } } }`.
+filegroup(
+    name = "teb_drl_crowd",
+    srcs = ["teb_drl_crowd/switch_policy.pb"],
+)
+
 exports_files(glob([
     "*/train_spec.textproto",
     "*/metrics.csv",
