@@ -8,8 +8,12 @@
 
 namespace aio {
 
-// NotFound naming the path when it cannot be opened.
+// NotFound naming the path when it cannot be opened; InvalidArgument when it
+// is a folder.
 absl::StatusOr<std::string> ReadFileToString(const std::string& path);
+
+// Whether `path` exists and is a folder.
+bool IsDirectory(const std::string& path);
 
 // Writes `contents` to "<path>.tmp.<pid>", flushes, renames over `path`.
 // A reader never sees a half-written file.

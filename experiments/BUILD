@@ -22,6 +22,7 @@ cc_test(
     data = ["//data:arena_eval/reference_results.csv"],
     deps = [
         ":results_table",
+        "//core:file_io",
         "//third_party:absl",
         "//third_party:gtest_main",
     ],

@@ -43,13 +43,7 @@ int main(int argc, char** argv) {
   if (args.size() < 2) return Fail("usage: compare DIR [DIR ...] --baseline=PLANNER");
   std::vector<aio::EpisodeRow> rows;
   for (size_t i = 1; i < args.size(); ++i) {
-    const std::string dir = aio::ResolveInputPath(args[i]);
-    std::string path = aio::JoinPath(dir, "episodes.csv");
-    auto parsed = aio::ReadEpisodesFile(path);
-    if (absl::IsNotFound(parsed.status())) {
-      path = aio::JoinPath(dir, "episodes.partial.csv");
-      parsed = aio::ReadEpisodesFile(path);
-    }
+    auto parsed = aio::ReadRunEpisodes(aio::ResolveInputPath(args[i]));
     if (!parsed.ok()) return Fail(std::string(parsed.status().message()));
     for (aio::EpisodeRow& r : *parsed) {
       if (args.size() > 2) r.planner = absl::StrCat(r.planner, "@", Basename(args[i]));

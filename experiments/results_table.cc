@@ -470,6 +470,18 @@ absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodesFile(const std::string& path
   return ParseEpisodesCsv(*text, path);
 }
 
+absl::StatusOr<std::vector<EpisodeRow>> ReadRunEpisodes(const std::string& path) {
+  if (!IsDirectory(path)) return ReadEpisodesFile(path);
+  auto rows = ReadEpisodesFile(JoinPath(path, "episodes.csv"));
+  if (!absl::IsNotFound(rows.status())) return rows;
+  rows = ReadEpisodesFile(JoinPath(path, "episodes.partial.csv"));
+  if (absl::IsNotFound(rows.status())) {
+    return absl::NotFoundError(
+        absl::StrCat(path, ": a folder with neither episodes.csv nor episodes.partial.csv"));
+  }
+  return rows;
+}
+
 namespace {
 
 // Column names and widths of the terminal table; a negative width aligns

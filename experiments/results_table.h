@@ -149,6 +149,11 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
 // ParseEpisodesCsv's.
 absl::StatusOr<std::vector<EpisodeRow>> ReadEpisodesFile(const std::string& path);
 
+// ReadEpisodesFile of a run: `path` is an episodes CSV file, or a run's
+// folder (its episodes.csv, or the episodes.partial.csv of a run still
+// going or interrupted).
+absl::StatusOr<std::vector<EpisodeRow>> ReadRunEpisodes(const std::string& path);
+
 // A fixed-width table for the terminal. When `reference_csv` text is given
 // (data/arena_eval/reference_results.csv), each row is followed by the
 // original system's numbers for the same (map, agents, planner), if any; a

@@ -1,6 +1,7 @@
-// bazel run //experiments:summarize -- FILE.csv [FILE.csv ...] [--out=DIR]
+// bazel run //experiments:summarize -- FILE.csv|DIR [FILE.csv|DIR ...] [--out=DIR]
 // Merges episodes.csv files (shards of one run, or the episodes.partial.csv
-// of a run still going or interrupted) and prints the summary table; with
+// of a run still going or interrupted; a run's folder stands for its
+// episodes.csv, else its episodes.partial.csv) and prints the summary table; with
 // --out writes DIR/episodes.csv and DIR/summary.csv. A torn last line (a
 // run killed mid-row) is dropped.
 
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
   std::vector<aio::EpisodeRow> rows;
   for (size_t i = 1; i < files.size(); ++i) {
     const std::string path = aio::ResolveInputPath(files[i]);
-    auto parsed = aio::ReadEpisodesFile(path);
+    auto parsed = aio::ReadRunEpisodes(path);
     if (!parsed.ok()) {
       std::fprintf(stderr, "error: %s\n", std::string(parsed.status().message()).c_str());
       return 1;

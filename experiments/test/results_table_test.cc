@@ -6,11 +6,14 @@
 #include <map>
 #include <sstream>
 
+#include "absl/status/status.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+
+#include "core/file_io.h"
 
 namespace aio {
 namespace {
@@ -152,6 +155,37 @@ TEST(EpisodesCsvTest, RoundTripsThroughText) {
   EXPECT_EQ((*back)[1].switches, 0);
   // Merging shards = concatenating rows, then summarizing.
   EXPECT_EQ(SummarizeEpisodes(*back).size(), 2u);
+}
+
+// A run's folder stands for its episodes.csv, else (a run still going or
+// interrupted) its episodes.partial.csv; a folder with neither is an error
+// naming it, not an empty run.
+TEST(EpisodesCsvTest, RunFolderReadsItsEpisodesOrPartialFile) {
+  const std::string dir = std::string(std::getenv("TEST_TMPDIR")) + "/run_folder";
+  ASSERT_TRUE(MakeDirs(dir).ok());
+  auto none = ReadRunEpisodes(dir);
+  EXPECT_TRUE(absl::IsNotFound(none.status())) << none.status();
+  EXPECT_THAT(std::string(none.status().message()), ::testing::HasSubstr(dir));
+  EXPECT_TRUE(absl::IsInvalidArgument(ReadEpisodesFile(dir).status()));
+
+  ASSERT_TRUE(WriteFileAtomic(JoinPath(dir, "episodes.partial.csv"),
+                              EpisodesToCsv({Row("dwa", "success", 0, 1, 0.1)}))
+                  .ok());
+  auto partial = ReadRunEpisodes(dir);
+  ASSERT_TRUE(partial.ok()) << partial.status();
+  ASSERT_EQ(partial->size(), 1u);
+  EXPECT_EQ((*partial)[0].planner, "dwa");
+
+  ASSERT_TRUE(WriteFileAtomic(JoinPath(dir, "episodes.csv"),
+                              EpisodesToCsv({Row("teb", "success", 0, 1, 0.1),
+                                             Row("teb", "timeout", 0, 1, 0.1)}))
+                  .ok());
+  auto done = ReadRunEpisodes(dir);
+  ASSERT_TRUE(done.ok()) << done.status();
+  EXPECT_EQ(done->size(), 2u);
+  auto file = ReadRunEpisodes(JoinPath(dir, "episodes.partial.csv"));
+  ASSERT_TRUE(file.ok()) << file.status();
+  EXPECT_EQ(file->size(), 1u);
 }
 
 TEST(EpisodesCsvTest, BadCellNamesLineAndColumn) {
