@@ -30,7 +30,8 @@ cc_library(
     name = "rlca_planner",
     srcs = ["rlca_planner.cc"],
     hdrs = ["rlca_planner.h"],
-    # The shipped model, so that `rlca {}` works with the default model_path.
+    # The shipped models: `rlca {}` (the default model_path) and the crowd
+    # fine-tune that specs name by its path.
     data = [
         "//learning/models/rlca:rlca_crowd_policy",
         "//learning/models/rlca:rlca_policy",
