@@ -16,6 +16,9 @@ constexpr double kSlack = 1e-3;  // m: "not closer than now" tolerance
 // m: how much closer than now a person must be predicted to come to count
 // as walking into the robot (dodge).
 constexpr double kDodgeCloseIn = 0.05;
+// m: a scan return this close to a person's surface is the person's
+// (keep_wall_margin), allowing for the scan's cells and the tracker's lag.
+constexpr double kOwnReturnM = 0.1;
 
 struct Disc {  // a pedestrian in the robot frame at the start of the rollout
   Vec2 position;
@@ -41,20 +44,74 @@ std::vector<Vec2> NearReturns(const Scan& scan, double reach_m) {
   return points;
 }
 
-// Smallest clearance at robot position `p` (time t into the rollout),
-// expressed against the pedestrian margin: a scan return at distance d
-// counts as d + (pedestrian margin - static margin), so that one threshold
-// serves both.
-double ClearanceAt(const Vec2& p, double t, const std::vector<Vec2>& returns,
-                   const std::vector<Disc>& discs, double static_bonus) {
-  double best = kInf;
-  for (const Vec2& q : returns) best = std::min(best, (q - p).squaredNorm());
-  best = std::sqrt(best) + static_bonus;
-  for (const Disc& d : discs) {
-    best = std::min(best, (d.position + t * d.velocity - p).norm() - d.radius);
+// The smallest distances at one robot position, or over a rollout: from
+// the robot's centre to the nearest scan return (`wall`) and to the nearest
+// person's surface (`people`).
+struct Margins {
+  double wall = kInf;
+  double people = kInf;
+
+  // On the pedestrian scale: a return at d counts as d + static_bonus
+  // (pedestrian margin - static margin), so that one threshold serves both.
+  double Combined(double static_bonus) const { return std::min(wall + static_bonus, people); }
+  void Include(const Margins& other) {
+    wall = std::min(wall, other.wall);
+    people = std::min(people, other.people);
   }
-  return best;
+};
+
+// Margins at robot position `p`, time t into the rollout.
+Margins MarginsAt(const Vec2& p, double t, const std::vector<Vec2>& returns,
+                  const std::vector<Disc>& discs) {
+  Margins m;
+  double wall_sq = kInf;
+  for (const Vec2& q : returns) wall_sq = std::min(wall_sq, (q - p).squaredNorm());
+  m.wall = std::sqrt(wall_sq);
+  for (const Disc& d : discs) {
+    m.people = std::min(m.people, (d.position + t * d.velocity - p).norm() - d.radius);
+  }
+  return m;
 }
+
+// What the filter accepts, from the margins the robot has now
+// (SafetyFilterConfig.keep_wall_margin: walls and people apart, or one
+// threshold on the pedestrian scale).
+class Judge {
+ public:
+  Judge(const planning::SafetyFilterConfig& config, const Margins& now)
+      : apart_(config.keep_wall_margin()),
+        bonus_(config.min_clearance_m() - config.min_static_clearance_m()),
+        combined_(std::min(config.min_clearance_m(), now.Combined(bonus_)) - kSlack),
+        wall_(std::min(config.min_static_clearance_m(), now.wall) - kSlack),
+        people_(std::min(config.min_clearance_m(), now.people) - kSlack) {}
+
+  // Clear by the filter's margins, or (already closer) not closer than now.
+  bool Admissible(const Margins& m) const {
+    return apart_ ? m.wall >= wall_ && m.people >= people_ : Score(m) >= combined_;
+  }
+  // Keeps `people_m` to the people (apart: and the wall margin); on the
+  // pedestrian scale otherwise.
+  bool KeepsClear(const Margins& m, double people_m) const {
+    return apart_ ? m.wall >= wall_ && m.people >= people_m : Score(m) >= people_m;
+  }
+  // Ranks what is not admissible: the larger clearance; apart, a command
+  // that keeps the wall margin before one that does not, and of those that
+  // do not, the one farther from the walls.
+  bool Better(const Margins& a, const Margins& b) const {
+    if (apart_) {
+      const bool a_ok = a.wall >= wall_, b_ok = b.wall >= wall_;
+      if (a_ok != b_ok) return a_ok;
+      if (!a_ok) return a.wall > b.wall + 1e-9;
+    }
+    return Score(a) > Score(b) + 1e-9;
+  }
+  double Score(const Margins& m) const { return m.Combined(bonus_); }
+
+ private:
+  bool apart_;
+  double bonus_;
+  double combined_, wall_, people_;  // thresholds
+};
 
 int Steps(double horizon_s, double step_s) {
   return std::max(1, static_cast<int>(std::ceil(horizon_s / step_s - 1e-9)));
@@ -69,32 +126,32 @@ void Advance(const Twist& c, double dt, double* x, double* y, double* th) {
   *th += c.w * dt;
 }
 
-// Smallest clearance over a rollout's steps 1..K of `horizon_s`, the
+// Smallest margins over a rollout's steps 1..K of `horizon_s`, the
 // command of each step `command_at(heading)` (robot frame).
 template <typename CommandAt>
-double Clearance(const planning::SafetyFilterConfig& config, double horizon_s,
-                 const CommandAt& command_at, const std::vector<Vec2>& returns,
-                 const std::vector<Disc>& discs) {
+Margins Clearance(const planning::SafetyFilterConfig& config, double horizon_s,
+                  const CommandAt& command_at, const std::vector<Vec2>& returns,
+                  const std::vector<Disc>& discs) {
   const double dt = config.step_s();
-  const double bonus = config.min_clearance_m() - config.min_static_clearance_m();
-  double x = 0.0, y = 0.0, th = 0.0, worst = kInf;
+  double x = 0.0, y = 0.0, th = 0.0;
+  Margins worst;
   for (int k = 1, n = Steps(horizon_s, dt); k <= n; ++k) {
     Advance(command_at(th), dt, &x, &y, &th);
-    worst = std::min(worst, ClearanceAt(Vec2(x, y), k * dt, returns, discs, bonus));
+    worst.Include(MarginsAt(Vec2(x, y), k * dt, returns, discs));
   }
   return worst;
 }
 
 // ... of `command` held for `horizon_s`.
-double RolloutClearance(const planning::SafetyFilterConfig& config, double horizon_s,
-                        const Twist& command, const std::vector<Vec2>& returns,
-                        const std::vector<Disc>& discs) {
+Margins RolloutClearance(const planning::SafetyFilterConfig& config, double horizon_s,
+                         const Twist& command, const std::vector<Vec2>& returns,
+                         const std::vector<Disc>& discs) {
   return Clearance(config, horizon_s, [&](double) { return command; }, returns, discs);
 }
 
-double RolloutClearance(const planning::SafetyFilterConfig& config,
-                        const Twist& command, const std::vector<Vec2>& returns,
-                        const std::vector<Disc>& discs) {
+Margins RolloutClearance(const planning::SafetyFilterConfig& config,
+                         const Twist& command, const std::vector<Vec2>& returns,
+                         const std::vector<Disc>& discs) {
   return RolloutClearance(config, config.horizon_s(), command, returns, discs);
 }
 
@@ -108,8 +165,8 @@ Twist TowardsHeading(const RobotModel& robot, double heading, double th, double 
   return Twist{robot.v_max_mps, err / dt};
 }
 
-// Smallest clearance of the turn-then-drive manoeuvre towards `heading`.
-double ManoeuvreClearance(const planning::SafetyFilterConfig& config, const RobotModel& robot,
+// Smallest margins of the turn-then-drive manoeuvre towards `heading`.
+Margins ManoeuvreClearance(const planning::SafetyFilterConfig& config, const RobotModel& robot,
                           double heading, const std::vector<Vec2>& returns,
                           const std::vector<Disc>& discs) {
   return Clearance(
@@ -137,19 +194,20 @@ bool Threatened(const planning::SafetyFilterConfig& config, const std::vector<Di
 // command keeps clear over the dodge horizon.
 std::optional<SafetyDecision> Dodge(const planning::SafetyFilterConfig& config,
                                     const RobotModel& robot, const std::vector<Vec2>& returns,
-                                    const std::vector<Disc>& discs, double threshold,
+                                    const std::vector<Disc>& discs, const Judge& judge,
                                     const Twist& command, const FilterHints& hints) {
   if (discs.empty() || !Threatened(config, discs)) return std::nullopt;
   const double horizon = config.dodge().horizon_s();
-  if (RolloutClearance(config, horizon, command, returns, discs) >= threshold) {
+  if (judge.Admissible(RolloutClearance(config, horizon, command, returns, discs))) {
     return std::nullopt;
   }
   const double dt = config.step_s();
   if (hints.dodge_heading_rad) {  // the dodge under way, while it keeps clear
     const double heading = *hints.dodge_heading_rad;
-    const double clearance = ManoeuvreClearance(config, robot, heading, returns, discs);
-    if (clearance >= threshold) {
-      return SafetyDecision{TowardsHeading(robot, heading, 0.0, dt), true, clearance, heading};
+    const Margins m = ManoeuvreClearance(config, robot, heading, returns, discs);
+    if (judge.Admissible(m)) {
+      return SafetyDecision{TowardsHeading(robot, heading, 0.0, dt), true, judge.Score(m),
+                            heading};
     }
   }
   // The direction nearest the subgoal's whose manoeuvre keeps clear; none:
@@ -158,21 +216,28 @@ std::optional<SafetyDecision> Dodge(const planning::SafetyFilterConfig& config,
   // people who avoid the robot make their own room).
   const int n = config.dodge().headings();
   std::optional<SafetyDecision> best, clearest;
+  Margins clearest_margins;
   double best_turn = kInf;
   for (int k = 0; k < n; ++k) {
     const double heading = WrapAngle(-M_PI + 2.0 * M_PI * k / n);
     const double turn = std::abs(WrapAngle(heading - hints.preferred_heading_rad));
     if (turn > config.dodge().max_turn_rad() + 1e-9) continue;  // a sidestep, not a retreat
-    const double clearance = ManoeuvreClearance(config, robot, heading, returns, discs);
-    const SafetyDecision d{TowardsHeading(robot, heading, 0.0, dt), true, clearance, heading};
-    if (clearance >= threshold && turn < best_turn) {
+    const Margins m = ManoeuvreClearance(config, robot, heading, returns, discs);
+    const SafetyDecision d{TowardsHeading(robot, heading, 0.0, dt), true, judge.Score(m),
+                           heading};
+    if (judge.Admissible(m) && turn < best_turn) {
       best_turn = turn;
       best = d;
     }
-    if (!clearest || clearance > clearest->clearance_m + 1e-9) clearest = d;
+    if (!clearest || judge.Better(m, clearest_margins)) {
+      clearest = d;
+      clearest_margins = m;
+    }
   }
   if (best) return best;
-  if (clearest && clearest->clearance_m >= config.dodge().min_clearance_m()) return clearest;
+  if (clearest && judge.KeepsClear(clearest_margins, config.dodge().min_clearance_m())) {
+    return clearest;
+  }
   return std::nullopt;
 }
 
@@ -195,8 +260,10 @@ std::optional<Twist> CrossBehind(const planning::SafetyFilterConfig& config,
   const double threshold = std::min(config.min_clearance_m(), now) - kSlack;
   const std::vector<Vec2> no_returns;  // walls: the one-second check's
   const double h = cb.horizon_s();
-  if (RolloutClearance(config, h, command, no_returns, moving) >= threshold) return std::nullopt;
-  if (RolloutClearance(config, h, Twist{0.0, 0.0}, no_returns, discs) < threshold) {
+  if (RolloutClearance(config, h, command, no_returns, moving).people >= threshold) {
+    return std::nullopt;
+  }
+  if (RolloutClearance(config, h, Twist{0.0, 0.0}, no_returns, discs).people < threshold) {
     return std::nullopt;
   }
   std::vector<double> scales(cb.speed_scales().begin(), cb.speed_scales().end());
@@ -204,7 +271,7 @@ std::optional<Twist> CrossBehind(const planning::SafetyFilterConfig& config,
   std::sort(scales.rbegin(), scales.rend());
   for (double s : scales) {
     const Twist slower{s * command.v, command.w};
-    if (RolloutClearance(config, h, slower, no_returns, discs) >= threshold) return slower;
+    if (RolloutClearance(config, h, slower, no_returns, discs).people >= threshold) return slower;
   }
   return std::nullopt;
 }
@@ -284,7 +351,7 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
   const double reach = std::max(std::abs(robot.v_max_mps), std::abs(robot.v_min_mps)) *
                            horizon +
                        config.min_clearance_m() + 0.5;  // the larger margin
-  const std::vector<Vec2> returns = NearReturns(scan, reach);
+  std::vector<Vec2> returns = NearReturns(scan, reach);
   std::vector<Disc> discs;
   if (config.predict_obstacles()) {
     for (const DynamicObstacle& o : obstacles) {
@@ -292,18 +359,31 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
                        RotateToRobotFrame(pose, o.velocity), o.radius});
     }
   }
-  const double now = ClearanceAt(Vec2::Zero(), 0.0, returns, discs,
-                                 config.min_clearance_m() - config.min_static_clearance_m());
-  // Admissible: clear by min_clearance_m, or (already closer) not closer
-  // than now.
-  const double threshold = std::min(config.min_clearance_m(), now) - kSlack;
-  auto admissible = [&](const Twist& c, double* clearance) {
-    *clearance = RolloutClearance(config, c, returns, discs);
-    return *clearance >= threshold;
+  if (config.keep_wall_margin() && !discs.empty()) {
+    // The people's own returns are theirs, not the walls': the discs stand
+    // for them (else a person beside the robot would lower the wall margin
+    // to their distance).
+    returns.erase(std::remove_if(returns.begin(), returns.end(),
+                                 [&](const Vec2& q) {
+                                   for (const Disc& d : discs) {
+                                     if ((q - d.position).norm() <= d.radius + kOwnReturnM) {
+                                       return true;
+                                     }
+                                   }
+                                   return false;
+                                 }),
+                  returns.end());
+  }
+  // Admissible: clear by the margins, or (already closer) not closer than
+  // now.
+  const Judge judge(config, MarginsAt(Vec2::Zero(), 0.0, returns, discs));
+  auto admissible = [&](const Twist& c, Margins* margins) {
+    *margins = RolloutClearance(config, c, returns, discs);
+    return judge.Admissible(*margins);
   };
   if (config.has_dodge()) {
     if (std::optional<SafetyDecision> dodge =
-            Dodge(config, robot, returns, discs, threshold, planned, hints)) {
+            Dodge(config, robot, returns, discs, judge, planned, hints)) {
       return *dodge;
     }
   }
@@ -320,20 +400,21 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
     d.intervened = d.intervened || waited;
     return d;
   };
-  SafetyDecision decision{command, false, 0.0, std::nullopt};
-  if (admissible(command, &decision.clearance_m)) return done(decision);
+  Margins margins;
+  if (admissible(command, &margins)) {
+    return done({command, false, judge.Score(margins), std::nullopt});
+  }
 
   std::vector<double> scales(config.speed_scales().begin(), config.speed_scales().end());
   if (scales.empty()) scales = {0.75, 0.5, 0.25, 0.0};
   std::sort(scales.rbegin(), scales.rend());
-  // (command, its rollout's clearance) of every fallback looked at.
-  std::vector<std::pair<Twist, double>> tried;
+  // (command, its rollout's margins) of every fallback looked at.
+  std::vector<std::pair<Twist, Margins>> tried;
   for (double s : scales) {
     // Slower along the same arc: the smallest change to what was planned.
     const Twist slower{s * command.v, command.w};
-    double clearance = 0.0;
-    if (admissible(slower, &clearance)) return done({slower, true, clearance});
-    tried.emplace_back(slower, clearance);
+    if (admissible(slower, &margins)) return done({slower, true, judge.Score(margins)});
+    tried.emplace_back(slower, margins);
   }
   const size_t scaled = tried.size();
   if (config.escape()) {
@@ -353,17 +434,21 @@ SafetyDecision FilterCommand(const planning::SafetyFilterConfig& config,
   const double v_span = std::max(1e-9, robot.v_max_mps - robot.v_min_mps);
   const double w_span = std::max(1e-9, 2.0 * robot.w_max_radps);
   SafetyDecision nearest{command, true, -kInf}, clearest{command, true, -kInf};
+  std::optional<Margins> clearest_margins;
   double nearest_change = kInf;
   for (size_t k = 0; k < tried.size(); ++k) {
-    const auto& [c, clearance] = tried[k];
+    const auto& [c, m] = tried[k];
     // The slower commands are known not admissible.
-    const bool ok = k >= scaled && clearance >= threshold;
+    const bool ok = k >= scaled && judge.Admissible(m);
     const double change = std::abs(c.v - command.v) / v_span + std::abs(c.w - command.w) / w_span;
     if (ok && change < nearest_change) {
       nearest_change = change;
-      nearest = {c, true, clearance};
+      nearest = {c, true, judge.Score(m)};
     }
-    if (clearance > clearest.clearance_m + 1e-9) clearest = {c, true, clearance};
+    if (!clearest_margins || judge.Better(m, *clearest_margins)) {
+      clearest = {c, true, judge.Score(m)};
+      clearest_margins = m;
+    }
   }
   return done(nearest_change < kInf ? nearest : clearest);
 }

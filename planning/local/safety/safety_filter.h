@@ -11,7 +11,9 @@
 // clearance. With `dodge {}` it also steps out of the way of people who
 // walk into the robot, seen a few seconds ahead (DodgeConfig); with
 // `cross_behind {}` it slows down or waits for people crossing the way
-// (CrossBehindConfig).
+// (CrossBehindConfig). With `keep_wall_margin: true` walls and people are
+// judged apart, so that neither a person close by nor a dodge brings the
+// robot within the static margin of a wall.
 //
 // Turned on per planner by `safety {}` in its LocalPlannerConfig; the
 // registry (local_planner_registry.cc) wraps the built planner. The

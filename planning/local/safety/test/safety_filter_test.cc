@@ -241,6 +241,62 @@ TEST(SafetyFilterTest, CrossBehindWaitsOnlyForMovingPeopleAndNotForever) {
   EXPECT_EQ(waited, first_go);  // then it went on, for the rest
 }
 
+// A person at 1 m/s walks head-on at a robot driving 0.45 m from a wall
+// (centre to face), their line `person_offset_m` off the robot's on the
+// open side, ignoring it; 10 s of 0.1 s steps.
+struct WallRun {
+  double min_wall_m = 1e9;    // robot centre to the wall's face
+  double min_person_m = 1e9;  // robot centre to the person's surface
+};
+WallRun DodgeBesideAWall(bool keep_wall_margin, double person_offset_m) {
+  proto::LocalPlannerConfig pc;
+  pc.mutable_straight_line();
+  pc.mutable_safety()->mutable_dodge();
+  pc.mutable_safety()->set_keep_wall_margin(keep_wall_margin);
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> planner = CreateLocalPlanner(pc, RobotModel{});
+  EXPECT_TRUE(planner.ok()) << planner.status();
+  // 16 x 6 m at 0.05 m cells; the border wall's face at y = 0.05.
+  const double wall_y = 0.05, robot_y = wall_y + 0.45;
+  absl::StatusOr<PlannerScene> made = MakeScene(MakeEmptyGrid(320, 120, 0.05, true),
+                                                Pose2{3.0, robot_y, 0.0}, Pose2{14.0, robot_y, 0.0});
+  EXPECT_TRUE(made.ok()) << made.status();
+  PlannerScene scene = *std::move(made);
+  scene.obstacles = {{{9.0, robot_y + person_offset_m}, {-1.0, 0.0}, 0.3}};
+  scene.Rescan();
+  WallRun run;
+  for (int step = 0; step < 100; ++step) {
+    absl::StatusOr<LocalPlanResult> result = (*planner)->Plan(scene.Input());
+    EXPECT_TRUE(result.ok()) << result.status();
+    scene.Step(result->command, 0.1);
+    const DynamicObstacle& o = scene.obstacles[0];
+    run.min_wall_m = std::min(run.min_wall_m, scene.pose.y - wall_y);
+    run.min_person_m =
+        std::min(run.min_person_m, (o.position - scene.pose.position()).norm() - o.radius);
+  }
+  return run;
+}
+
+// The evaluation's collision: a return within 0.355 m of the robot's centre.
+constexpr double kCollisionRangeM = 0.355;
+
+// On the one pedestrian-scale threshold the dodge, with the person 0.4 m
+// off the line, turns into the wall: its fallback accepts a wall at 0.28 m,
+// and the person's own returns lower the wall margin to their distance.
+// Judged apart (keep_wall_margin), the robot keeps min_static_clearance_m
+// (0.37) to the wall, less a step of slack; where there is room (0.6 m
+// off) both ways keep clear of wall and person alike.
+TEST(SafetyFilterTest, KeepWallMarginKeepsTheWallWhileDodging) {
+  const WallRun one = DodgeBesideAWall(false, 0.4);
+  EXPECT_LT(one.min_wall_m, kCollisionRangeM - 0.05);
+  const WallRun apart = DodgeBesideAWall(true, 0.4);
+  EXPECT_GT(apart.min_wall_m, 0.365);
+  for (bool keep : {false, true}) {
+    const WallRun roomy = DodgeBesideAWall(keep, 0.6);
+    EXPECT_GT(roomy.min_wall_m, kCollisionRangeM) << "keep_wall_margin " << keep;
+    EXPECT_GT(roomy.min_person_m, kCollisionRangeM) << "keep_wall_margin " << keep;
+  }
+}
+
 TEST(SafetyFilterTest, BadConfigNamesTheField) {
   proto::LocalPlannerConfig config;
   config.mutable_straight_line();
