@@ -5,8 +5,9 @@
 // pedestrians). Success by the exact McNemar test on the discordant pairs;
 // collisions per episode, and travel time and path length over the pairs
 // both completed successfully, by a paired bootstrap of the differences
-// (planner minus baseline, 95%). A cell is significant when McNemar's
-// p < 0.05 or the collision interval excludes 0.
+// (planner minus baseline, 95%). Clean success (the goal reached with no
+// collision on the way) by its own exact McNemar test. A cell is
+// significant when a McNemar p < 0.05 or the collision interval excludes 0.
 
 #include <cstdint>
 #include <string>
@@ -24,6 +25,9 @@ struct PairedComparison {
   double success = 0.0, baseline_success = 0.0;
   int only_planner = 0, only_baseline = 0;  // discordant successes
   double mcnemar_p = 1.0;
+  double clean = 0.0, baseline_clean = 0.0;    // clean success rates
+  int only_planner_clean = 0, only_baseline_clean = 0;
+  double clean_mcnemar_p = 1.0;
   MeanInterval collisions;   // per episode, planner minus baseline
   int both_succeeded = 0;
   MeanInterval travel_time_s, path_length_m;  // over both-succeeded pairs
@@ -37,8 +41,8 @@ std::vector<PairedComparison> CompareToBaseline(
     uint64_t seed = 1);
 
 std::string ComparisonToCsv(const std::vector<PairedComparison>& rows);
-// Fixed-width table; each row marked s (success differs), c (collisions
-// differ), t (travel time differs).
+// Fixed-width table; each row marked s (success differs), k (clean success
+// differs), c (collisions differ), t (travel time differs).
 std::string FormatComparisonTable(const std::vector<PairedComparison>& rows);
 
 }  // namespace aio

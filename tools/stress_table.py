@@ -5,6 +5,11 @@ one row per scene, one column per planner, each scene in its two modes
 
   python3 tools/stress_table.py results/stress/summary.csv            # clean success, for the README
   python3 tools/stress_table.py results/stress/summary.csv --full     # success, clean, collisions, time
+  python3 tools/stress_table.py A/summary.csv B/summary.csv --planners=teb_narrow,aio_rule_safe
+
+Several summaries: a (planner, world) row of a later file replaces the same
+row of an earlier one (rows re-run into another folder). --planners: these
+columns, in this order (default: every planner, in the files' order).
 
 Clean success = the goal reached with no collision on the way.
 """
@@ -13,13 +18,27 @@ import sys
 
 
 def main():
-    path = sys.argv[1]
+    paths = [a for a in sys.argv[1:] if not a.startswith("--")]
+    if not paths:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
     full = "--full" in sys.argv
-    rows = list(csv.DictReader(open(path)))
-    cell = {(r["planner"], r["map"]): r for r in rows}
+    rows = []
+    for path in paths:
+        with open(path) as f:
+            rows += list(csv.DictReader(f))
+    cell = {(r["planner"], r["map"]): r for r in rows}  # later files win
     planners = list(dict.fromkeys(r["planner"] for r in rows))
+    for a in sys.argv[1:]:
+        if a.startswith("--planners="):
+            planners = a[len("--planners="):].split(",")
+            missing = [p for p in planners if not any(k[0] == p for k in cell)]
+            if missing:
+                print(f"--planners: no rows for {', '.join(missing)} in {', '.join(paths)}",
+                      file=sys.stderr)
+                return 1
     scenes = [m for m in dict.fromkeys(r["map"] for r in rows) if not m.endswith("_avoid")]
-    eps = sorted({int(r["episodes"]) for r in rows})
+    eps = sorted({int(r["episodes"]) for (p, _), r in cell.items() if p in planners})
     print(f"Episodes per cell: {eps[0]}" + (f"-{eps[-1]}" if len(eps) > 1 else "") + "\n")
     if not full:
         print("Clean success, people ignoring the robot / avoiding it:\n")

@@ -61,5 +61,28 @@ TEST(PairedComparisonTest, EqualPlannersAreNotSignificant) {
   EXPECT_NE(ComparisonToCsv(c).find("mpc,teb,eval_indoor,5,20,"), std::string::npos);
 }
 
+// Clean success: reached with no collision. Both succeed in every trial,
+// but the baseline bumps into someone on the way in trials 0-6: success
+// cannot tell them apart, clean success can.
+TEST(PairedComparisonTest, CleanSuccessHasItsOwnMcNemarTest) {
+  std::vector<EpisodeRow> rows;
+  for (int e = 0; e < 10; ++e) {
+    rows.push_back(Row("teb", e, true, e < 7 ? 2 : 0, 50));
+    rows.push_back(Row("aio", e, true, e == 9 ? 1 : 0, 50));
+  }
+  const auto c = CompareToBaseline(rows, "teb");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].only_planner, 0);
+  EXPECT_DOUBLE_EQ(c[0].mcnemar_p, 1.0);
+  EXPECT_DOUBLE_EQ(c[0].clean, 0.9);
+  EXPECT_DOUBLE_EQ(c[0].baseline_clean, 0.3);
+  EXPECT_EQ(c[0].only_planner_clean, 7);
+  EXPECT_EQ(c[0].only_baseline_clean, 1);
+  EXPECT_NEAR(c[0].clean_mcnemar_p, 2.0 * 9.0 / 256.0, 1e-12);  // 2 * P(X <= 1), X ~ B(8, 1/2)
+  EXPECT_TRUE(c[0].significant);
+  EXPECT_NE(FormatComparisonTable(c).find(" k"), std::string::npos);
+  EXPECT_NE(ComparisonToCsv(c).find(",0.9000,0.3000,7,1,"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace aio
