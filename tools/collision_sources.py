@@ -10,7 +10,8 @@ collision count goes up after a step without one; it is put down to the
 nearest thing at that step: the person whose surface is nearest the robot's
 centre, or a wall when the nearest scan return (min_range_m) is nearer than
 every person (by more than 0.02 m, the scan's cell). Prints, per planner and
-world, the episodes, the collision onsets and how many were walls / people.
+world (and over all worlds), the episodes, the collision onsets and how many
+were walls / people; with several runs, planners are named <planner>@<run>.
 """
 
 import collections
@@ -70,7 +71,10 @@ def main(argv):
             m = NAME.match(os.path.basename(path))
             if not m:
                 continue
-            key = (m["planner"], m["world"])
+            planner = m["planner"]
+            if len(argv) > 2:  # several runs: name the run, as //experiments:compare does
+                planner += "@" + os.path.basename(os.path.normpath(run))
+            key = (planner, int(m["world_index"]), m["world"])
             wall, people = onsets(path)
             t = table.setdefault(key, [0, 0, 0])
             t[0] += 1
@@ -78,8 +82,16 @@ def main(argv):
             t[2] += people
     print("| planner | world | episodes | collision onsets | walls | people |")
     print("|---|---|---|---|---|---|")
-    for (planner, world), (episodes, wall, people) in table.items():
+    order = list(dict.fromkeys(k[0] for k in table))  # planners as first seen
+    totals = collections.OrderedDict((p, [0, 0, 0]) for p in order)
+    for key in sorted(table, key=lambda k: (order.index(k[0]), k[1])):
+        planner, _, world = key
+        episodes, wall, people = table[key]
         print(f"| {planner} | {world} | {episodes} | {wall + people} | {wall} | {people} |")
+        for i, v in enumerate((episodes, wall, people)):
+            totals[planner][i] += v
+    for planner, (episodes, wall, people) in totals.items():
+        print(f"| {planner} | all | {episodes} | {wall + people} | {wall} | {people} |")
     return 0
 
 
