@@ -38,6 +38,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
+import matplotlib.lines  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
@@ -193,6 +194,7 @@ def draw_episode(ax, path, goal):
 
 
 def reference_line(ax, reference, m, planner, metric, **kw):
+    """Draws the original's numbers for `planner`; whether there were any."""
     rows = sorted((r for r in reference if r["map"] == m and r["planner"] == planner
                    and r["agents"] and r.get(metric)), key=lambda r: int(r["agents"]))
     if rows:
@@ -201,6 +203,7 @@ def reference_line(ax, reference, m, planner, metric, **kw):
              and not r["agents"] and r.get(metric)]
     if level:
         ax.axhline(float(level[0][metric]), **kw)
+    return bool(rows or level)
 
 
 def plot_metrics(run, root, out_dir):
@@ -215,6 +218,7 @@ def plot_metrics(run, root, out_dir):
                ("iteration_ms_p50", "time per control iteration, median (ms; original: per call)"))
     fig, axes = plt.subplots(len(metrics), len(maps), figsize=(6 * len(maps), 3.6 * len(metrics)),
                              squeeze=False)
+    drew_planner_reference = False
     for j, m in enumerate(maps):
         for i, (metric, label) in enumerate(metrics):
             ax = axes[i][j]
@@ -236,8 +240,8 @@ def plot_metrics(run, root, out_dir):
                     ax.plot(x, y, **kw)
                 ref_metric = {"path_length_m": "distance_m",
                               "iteration_ms_p50": "local_planner_ms_per_call"}.get(metric, metric)
-                reference_line(ax, reference, m, p, ref_metric, color=colour(p), ls="--",
-                               lw=0.8, alpha=0.6)
+                drew_planner_reference |= reference_line(
+                    ax, reference, m, p, ref_metric, color=colour(p), ls="--", lw=0.8, alpha=0.6)
             if metric == "iteration_ms_p50":
                 ax.set_yscale("log")
             if metric == "path_length_m":
@@ -252,6 +256,9 @@ def plot_metrics(run, root, out_dir):
             ax.set_xticks(sorted({int(r["agents"]) for r in summary}))
             ax.grid(alpha=0.3)
     handles, labels = axes[0][0].get_legend_handles_labels()
+    if drew_planner_reference:
+        handles.append(matplotlib.lines.Line2D([], [], color="grey", ls="--", lw=0.8))
+        labels.append("original's same planner (thin dashed, its colour)")
     fig.legend(handles, labels, fontsize=8, loc="center left", bbox_to_anchor=(1.0, 0.5))
     fig.suptitle("ours (solid; switches thick, 95% Wilson intervals on success) and the "
                  "original's published numbers (dashed)", fontsize=10)
