@@ -39,18 +39,27 @@ void FillTimings(const std::vector<double>& plan_ms,
   row->iteration_ms_p50 = Percentile(iteration_ms, 50);
 }
 
+// What the navigation stack did with the local planner's input this step:
+// "" (followed the global path), give_way, door_wait or door_clear.
+const char* NavigationBehaviour(const NavigationStack& nav) {
+  const NavigationFrame& f = nav.frame();
+  if (f.giving_way) return "give_way";
+  if (!f.waiting_at_door) return "";
+  return nav.door_wait() != nullptr && nav.door_wait()->clearing() ? "door_clear" : "door_wait";
+}
+
 void AppendTrajectoryLine(const World& w, const LocalPlanResult& result,
-                          int collisions, std::string* out) {
+                          int collisions, const char* navigation, std::string* out) {
   const Twist& command = result.command;
   const Pose2 pose = w.robot_pose();
   const Twist vel = w.robot_velocity();
   double min_range = w.scan().range_max_m;
   for (float r : w.scan().ranges) min_range = std::min<double>(min_range, r);
-  absl::StrAppendFormat(out, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%s,%.4f,%d,%.3f\n",
+  absl::StrAppendFormat(out, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%s,%s,%.4f,%d,%.3f,%s\n",
                         w.time_s(), pose.x, pose.y, pose.theta, vel.v, vel.w,
                         command.v, command.w, result.driven_by,
                         PlanTerminationName(result.termination),
-                        result.solve_ms, collisions, min_range);
+                        result.solve_ms, collisions, min_range, navigation);
 }
 
 void AppendAgentLines(const World& w, std::string* out) {
@@ -74,7 +83,7 @@ const std::string& AgentsCsvHeader() {
 const std::string& TrajectoryCsvHeader() {
   static const std::string kHeader =
       "time_s,x_m,y_m,yaw_rad,v_mps,w_radps,cmd_v_mps,cmd_w_radps,planner,"
-      "termination,solve_ms,collisions,min_range_m\n";
+      "termination,solve_ms,collisions,min_range_m,navigation\n";
   return kHeader;
 }
 
@@ -127,8 +136,8 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
     absl::StatusOr<ControlStep> step = l.Step(**planner);
     if (!step.ok()) return ErrorRow(row, step.status());
     if (recording != nullptr) {
-      AppendTrajectoryLine(l.world(), step->result,
-                           l.tracker().collisions(), &recording->trajectory_csv);
+      AppendTrajectoryLine(l.world(), step->result, l.tracker().collisions(),
+                           NavigationBehaviour(l.navigation()), &recording->trajectory_csv);
       AppendAgentLines(l.world(), &recording->agents_csv);
     }
   }
@@ -142,6 +151,7 @@ EpisodeRow RunEpisode(const EpisodeContext& ctx,
   row.switches = l.switches();
   row.recoveries = l.navigation().num_recoveries();
   row.give_ways = l.navigation().num_give_ways();
+  row.door_waits = l.navigation().num_door_waits();
   const EpisodeMetricValues m = l.metrics();
   row.curvature = m.curvature;
   row.roughness = m.roughness;

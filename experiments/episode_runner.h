@@ -41,7 +41,9 @@ EpisodeRow RunEpisode(const EpisodeContext& context,
                       EpisodeRecording* recording = nullptr);
 
 // "time_s,x_m,y_m,yaw_rad,v_mps,w_radps,cmd_v_mps,cmd_w_radps,planner,
-//  termination,solve_ms,collisions,min_range_m\n"
+//  termination,solve_ms,collisions,min_range_m,navigation\n" (navigation:
+//  what the navigation stack led the local planner to, "" = the global
+//  path, give_way, door_wait, door_clear)
 const std::string& TrajectoryCsvHeader();
 
 // "time_s,agent,x_m,y_m,vx_mps,vy_mps,radius_m\n" (world frame)

@@ -19,10 +19,12 @@
 namespace aio {
 namespace {
 
-constexpr int kEpisodeColumns = 36;
-// Logs written before `give_ways` (35), before `recoveries` (34), before the
-// metric columns (26) and before `switches` (25); their rows parse with 0
-// give-ways, 0 recoveries, unknown metrics and 0 switches.
+constexpr int kEpisodeColumns = 37;
+// Logs written before `door_waits` (36), before `give_ways` (35), before
+// `recoveries` (34), before the metric columns (26) and before `switches`
+// (25); their rows parse with 0 door waits, 0 give-ways, 0 recoveries,
+// unknown metrics and 0 switches.
+constexpr int kNoDoorWaitsColumns = 36;
 constexpr int kNoGiveWaysColumns = 35;
 constexpr int kNoRecoveriesColumns = 34;
 constexpr int kNoMetricsColumns = 26;
@@ -277,7 +279,7 @@ std::string EpisodesCsvHeader() {
   for (const EpisodeMetricColumn& c : EpisodeMetricColumns()) {
     absl::StrAppend(&out, ",", c.name);
   }
-  return out + ",recoveries,give_ways\n";
+  return out + ",recoveries,give_ways,door_waits\n";
 }
 
 namespace {
@@ -305,7 +307,7 @@ std::string EpisodeCsvLine(const EpisodeRow& r) {
       r.static_collisions, ",", NumOrEmpty(r.start_x_m), ",",
       NumOrEmpty(r.start_y_m), ",", NumOrEmpty(r.goal_x_m), ",",
       NumOrEmpty(r.goal_y_m), ",", r.switches, MetricFields(r), ",",
-      r.recoveries, ",", r.give_ways, "\n");
+      r.recoveries, ",", r.give_ways, ",", r.door_waits, "\n");
 }
 
 std::string EpisodesToCsv(const std::vector<EpisodeRow>& rows) {
@@ -416,6 +418,10 @@ absl::Status ParseEpisodeFields(const std::vector<std::string>& f,
       !absl::SimpleAtoi(f[kNoGiveWaysColumns], &r->give_ways)) {
     return bad("give_ways");
   }
+  if (f.size() > kNoDoorWaitsColumns &&
+      !absl::SimpleAtoi(f[kNoDoorWaitsColumns], &r->door_waits)) {
+    return bad("door_waits");
+  }
   return absl::OkStatus();
 }
 
@@ -426,7 +432,7 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
   std::vector<EpisodeRow> rows;
   // A row has one of the layouts this code wrote over time (25: before
   // `switches`, 26: before the metric columns, 34: before `recoveries`, 35:
-  // before `give_ways`, 36: now), and at least as many
+  // before `give_ways`, 36: before `door_waits`, 37: now), and at least as many
   // columns as the file's header: an older log resumed by a newer version
   // gets longer rows appended, while a row shorter than its header is a line
   // torn before its end.
@@ -443,6 +449,7 @@ absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(
     }
     const std::string where = absl::StrCat(source, ":", line_no);
     const bool known = f.size() == kEpisodeColumns ||
+                       f.size() == kNoDoorWaitsColumns ||
                        f.size() == kNoGiveWaysColumns ||
                        f.size() == kNoRecoveriesColumns ||
                        f.size() == kNoMetricsColumns ||

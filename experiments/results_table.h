@@ -63,6 +63,9 @@ struct EpisodeRow {
   // Times the navigation stack gave way to people coming head-on through a
   // narrow passage (global_planner.give_way; 0 without it and in older logs).
   int give_ways = 0;
+  // Times it waited beside a door for people about to use it
+  // (global_planner.door_wait; 0 without it and in older logs).
+  int door_waits = 0;
 };
 
 // The metric columns of episodes.csv and summary.csv, in order. A summary
@@ -137,7 +140,8 @@ std::string SummaryToCsv(const std::vector<SummaryRow>& rows);
 
 // Parses an episodes.csv written by EpisodesToCsv (or the partial log).
 // Rows of the 25 columns before `switches`, the 26 before the metrics, the
-// 34 before `recoveries` and the 35 before `give_ways` are accepted (missing values 0 / unknown) unless the
+// 34 before `recoveries`, the 35 before `give_ways` and the 36 before
+// `door_waits` are accepted (missing values 0 / unknown) unless the
 // header has more columns, so that old partial logs resume.
 // InvalidArgument naming `source`, the line and the column on bad input.
 absl::StatusOr<std::vector<EpisodeRow>> ParseEpisodesCsv(

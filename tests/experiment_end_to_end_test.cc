@@ -193,7 +193,8 @@ TEST(ExperimentEndToEndTest, RecordsTrajectoriesOfTheFirstEpisodes) {
   EXPECT_NEAR(static_cast<double>(lines.size() - 1), row.travel_time_s / 0.1, 1.5);
   const std::vector<std::string> first = absl::StrSplit(lines[1], ',');
   const std::vector<std::string> last = absl::StrSplit(lines.back(), ',');
-  ASSERT_EQ(first.size(), 13u);
+  ASSERT_EQ(first.size(), 14u);
+  EXPECT_EQ(first[13], "");  // navigation: along the global path
   EXPECT_EQ(first[8], "straight_line");
   double t0 = 0, t1 = 0;
   ASSERT_TRUE(absl::SimpleAtod(first[0], &t0));

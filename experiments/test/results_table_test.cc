@@ -65,21 +65,25 @@ std::string WithoutLastColumns(const std::string& csv, int n) {
 
 constexpr int kMetricColumns = 8;
 
-// An episodes.csv of the version before `give_ways` (35 columns).
-std::string WithoutGiveWays(const std::string& csv) {
+// An episodes.csv of the version before `door_waits` (36 columns).
+std::string WithoutDoorWaits(const std::string& csv) {
   return WithoutLastColumns(csv, 1);
+}
+// ... before `give_ways` too (35 columns).
+std::string WithoutGiveWays(const std::string& csv) {
+  return WithoutLastColumns(csv, 2);
 }
 // ... before `recoveries` too (34 columns).
 std::string WithoutRecoveries(const std::string& csv) {
-  return WithoutLastColumns(csv, 2);
+  return WithoutLastColumns(csv, 3);
 }
 // ... before the metric columns too (26 columns).
 std::string WithoutMetrics(const std::string& csv) {
-  return WithoutLastColumns(csv, kMetricColumns + 2);
+  return WithoutLastColumns(csv, kMetricColumns + 3);
 }
 // ... and before `switches` too (25 columns).
 std::string WithoutLastColumn(const std::string& csv) {
-  return WithoutLastColumns(csv, kMetricColumns + 3);
+  return WithoutLastColumns(csv, kMetricColumns + 4);
 }
 
 TEST(PercentileTest, InterpolatesLinearly) {
@@ -203,8 +207,8 @@ TEST(EpisodesCsvTest, SwitchesThenTheMetricColumns) {
   EXPECT_THAT(EpisodesCsvHeader(),
               ::testing::HasSubstr(",goal_y_m,switches,curvature,roughness,"));
   EXPECT_THAT(EpisodesCsvHeader(),
-              ::testing::EndsWith(",personal_space_time_s,recoveries,give_ways\n"));
-  EXPECT_THAT(EpisodeCsvLine(r), ::testing::EndsWith(",12,,,,,,,,,0,0\n"));  // unknown
+              ::testing::EndsWith(",personal_space_time_s,recoveries,give_ways,door_waits\n"));
+  EXPECT_THAT(EpisodeCsvLine(r), ::testing::EndsWith(",12,,,,,,,,,0,0,0\n"));  // unknown
 }
 
 TEST(EpisodesCsvTest, MetricsRoundTripAndOldLogsHaveNone) {
@@ -275,7 +279,7 @@ TEST(EpisodesCsvTest, RecoveriesRoundTripAndOldRowsHaveNone) {
   auto back = ParseEpisodesCsv(EpisodesToCsv({r}), "new.csv");
   ASSERT_TRUE(back.ok()) << back.status();
   EXPECT_EQ((*back)[0].recoveries, 2);
-  EXPECT_THAT(EpisodesCsvHeader(), ::testing::EndsWith(",recoveries,give_ways\n"));
+  EXPECT_THAT(EpisodesCsvHeader(), ::testing::EndsWith(",recoveries,give_ways,door_waits\n"));
   // A log of the version before the column, resumed by this one.
   const std::string old_csv = WithoutRecoveries(EpisodesToCsv({r}));
   auto mixed = ParseEpisodesCsv(old_csv + EpisodeCsvLine(r), "partial.csv");
@@ -303,6 +307,23 @@ TEST(EpisodesCsvTest, GiveWaysRoundTripAndOldRowsHaveNone) {
   EXPECT_EQ((*mixed)[1].give_ways, 3);
 }
 
+TEST(EpisodesCsvTest, DoorWaitsRoundTripAndOldRowsHaveNone) {
+  EpisodeRow r = Row("teb", "success", 0, 10.5, 0.1);
+  r.give_ways = 2;
+  r.door_waits = 4;
+  auto back = ParseEpisodesCsv(EpisodesToCsv({r}), "new.csv");
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ((*back)[0].door_waits, 4);
+  // A log of the version before the column, resumed by this one.
+  auto mixed = ParseEpisodesCsv(WithoutDoorWaits(EpisodesToCsv({r})) + EpisodeCsvLine(r),
+                                "partial.csv");
+  ASSERT_TRUE(mixed.ok()) << mixed.status();
+  ASSERT_EQ(mixed->size(), 2u);
+  EXPECT_EQ((*mixed)[0].door_waits, 0);
+  EXPECT_EQ((*mixed)[0].give_ways, 2);
+  EXPECT_EQ((*mixed)[1].door_waits, 4);
+}
+
 TEST(EpisodesCsvTest, ShortRowUnderNewHeaderIsAnError) {
   // Under a header with `switches`, a 25-field row is a torn line.
   const EpisodeRow r = Row("dwa", "success", 0, 1, 0.1);
@@ -311,13 +332,13 @@ TEST(EpisodesCsvTest, ShortRowUnderNewHeaderIsAnError) {
   auto back = ParseEpisodesCsv(csv, "new.csv");
   ASSERT_FALSE(back.ok());
   EXPECT_THAT(std::string(back.status().message()),
-              ::testing::HasSubstr("new.csv:3: expected 36 columns"));
+              ::testing::HasSubstr("new.csv:3: expected 37 columns"));
   EXPECT_THAT(std::string(back.status().message()), ::testing::HasSubstr("got 25"));
 }
 
 TEST(EpisodesCsvTest, BadSwitchesNamesLineAndColumn) {
   std::string csv = EpisodesToCsv({Row("dwa", "success", 0, 1, 0.1)});
-  csv.replace(csv.rfind(",0,,,,,,,,,0,0\n"), 3, ",x,");
+  csv.replace(csv.rfind(",0,,,,,,,,,0,0,0\n"), 3, ",x,");
   auto back = ParseEpisodesCsv(csv, "e.csv");
   ASSERT_FALSE(back.ok());
   EXPECT_THAT(std::string(back.status().message()),

@@ -22,11 +22,36 @@ cc_library(
 )
 
 cc_library(
+    name = "passage",
+    srcs = ["passage.cc"],
+    hdrs = ["passage.h"],
+    deps = [
+        "//core:geometry",
+        "//perception:costmap",
+    ],
+)
+
+cc_library(
+    name = "door_wait",
+    srcs = ["door_wait.cc"],
+    hdrs = ["door_wait.h"],
+    deps = [
+        ":field_checks",
+        ":passage",
+        "//core:geometry",
+        "//perception:costmap",
+        "//planning/global:global_planner_config_cc_proto",
+        "//third_party:absl",
+    ],
+)
+
+cc_library(
     name = "give_way",
     srcs = ["give_way.cc"],
     hdrs = ["give_way.h"],
     deps = [
         ":field_checks",
+        ":passage",
         "//core:geometry",
         "//perception:costmap",
         "//planning/global:global_planner_config_cc_proto",
@@ -40,6 +65,7 @@ cc_library(
     hdrs = ["navigation_stack.h"],
     deps = [
         ":blockage_memory",
+        ":door_wait",
         ":field_checks",
         ":give_way",
         "//core:geometry",
@@ -82,6 +108,15 @@ cc_test(
         ":corridor_room",
         ":navigation_stack",
         "//planning/global:global_planner",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "door_wait_test",
+    srcs = ["test/door_wait_test.cc"],
+    deps = [
+        ":door_wait",
         "//third_party:gtest_main",
     ],
 )

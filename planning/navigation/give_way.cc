@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <utility>
 
 #include "planning/navigation/field_checks.h"
+#include "planning/navigation/passage.h"
 
 namespace aio {
 namespace {
@@ -14,13 +14,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Arclength step at which the path's cross-section is measured (m).
 constexpr double kSectionStep = 0.1;
-
-// The point of segment a-b nearest to p, as the fraction along it.
-double Project(const Vec2& a, const Vec2& b, const Vec2& p) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  return len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-}
 
 }  // namespace
 
@@ -60,21 +53,7 @@ void GiveWay::Reset() {
 }
 
 double GiveWay::CrossSection(const Vec2& point, const Vec2& along) const {
-  const OccupancyGrid& g = costmap_->grid();
-  const double cap = config_.pass_width_m();
-  const Vec2 n = Vec2(-along.y(), along.x()).normalized();
-  double width = 0.0;
-  for (const double side : {1.0, -1.0}) {
-    double d = 0.0;
-    for (; d < cap; d += g.resolution_m) {
-      const Vec2 q = point + side * d * n;
-      int cx, cy;
-      g.WorldToCell(q.x(), q.y(), &cx, &cy);
-      if (!g.InBounds(cx, cy) || g.Occupied(cx, cy)) break;
-    }
-    width += d;
-  }
-  return std::min(width, cap);
+  return PassageWidth(costmap_->grid(), point, along, config_.pass_width_m());
 }
 
 std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
@@ -83,23 +62,12 @@ std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
   std::vector<Oncoming> out;
   const int n = static_cast<int>(path.size());
   if (n < 2 || people.empty()) return out;
-  std::vector<double> s(n, 0.0);  // arclength at each vertex
-  for (int i = 1; i < n; ++i) s[i] = s[i - 1] + Distance(path[i - 1], path[i]);
+  const std::vector<double> s = Arclengths(path);
   // The robot's place on the path.
   const Vec2 r = robot.position();
-  int seg0 = 0;
-  double s_robot = 0.0;
-  double nearest = kInf;
-  for (int i = 0; i + 1 < n; ++i) {
-    const Vec2 a = path[i].position(), b = path[i + 1].position();
-    const double t = Project(a, b, r);
-    const double d = (a + t * (b - a) - r).norm();
-    if (d < nearest) {
-      nearest = d;
-      seg0 = i;
-      s_robot = s[i] + t * (s[i + 1] - s[i]);
-    }
-  }
+  const PathPlace place = NearestPlace(path, s, r);
+  const int seg0 = place.segment;
+  const double s_robot = place.s;
   const double s_end = s_robot + config_.lookahead_m();
   for (const DynamicObstacle& p : people) {
     const double speed = p.velocity.norm();
@@ -114,7 +82,7 @@ std::vector<GiveWay::Oncoming> GiveWay::FindOncoming(
     Vec2 person_on_path = p.position;
     for (int i = seg0; i + 1 < n && s[i] <= s_end; ++i) {
       const Vec2 a = path[i].position(), b = path[i + 1].position();
-      const double t = Project(a, b, p.position);
+      const double t = ProjectOnSegment(a, b, p.position);
       const double si = s[i] + t * (s[i + 1] - s[i]);
       if (si < s_robot || si > s_end) continue;
       const double d = (a + t * (b - a) - p.position).norm();
@@ -172,7 +140,7 @@ double GiveWay::OffsetFrom(const Oncoming& o, const Vec2& p, double* along) {
   for (size_t i = 0; i + 1 < o.walk.size(); ++i) {
     const Vec2& a = o.walk[i];
     const Vec2& b = o.walk[i + 1];
-    const double t = Project(a, b, p);
+    const double t = ProjectOnSegment(a, b, p);
     const double d = (a + t * (b - a) - p).norm();
     const double len = (b - a).norm();
     if (d < best) {
@@ -188,92 +156,35 @@ double GiveWay::OffsetFrom(const Oncoming& o, const Vec2& p, double* along) {
 bool GiveWay::FindRefuge(const Pose2& robot, const Vec2& goal,
                          const std::vector<Oncoming>& oncoming,
                          const std::vector<DynamicObstacle>& people) {
-  const OccupancyGrid& g = costmap_->grid();
-  const double res = g.resolution_m;
-  const int half = static_cast<int>(std::ceil(config_.search_radius_m() / res)) + 1;
-  const int side = 2 * half + 1;
-  int rcx, rcy;
-  g.WorldToCell(robot.x, robot.y, &rcx, &rcy);
-  const int x0 = rcx - half, y0 = rcy - half;
-  auto centre = [&](int cx, int cy) {
-    return Vec2(g.origin_x_m + (cx + 0.5) * res, g.origin_y_m + (cy + 0.5) * res);
-  };
-  auto traversable = [&](int cx, int cy) {
-    if (!g.InBounds(cx, cy) || costmap_->CellDistance(cx, cy) < config_.traverse_clearance_m()) {
-      return false;
-    }
-    const Vec2 c = centre(cx, cy);
-    for (const DynamicObstacle& p : people) {
-      if ((c - p.position).norm() < p.radius + config_.traverse_clearance_m()) return false;
-    }
-    return true;
-  };
-
-  std::vector<double> cost(side * side, kInf);
-  std::vector<int> parent(side * side, -1);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  const int start = half * side + half;
-  cost[start] = 0.0;
-  open.push({0.0, start});
+  const WayTree tree(*costmap_, robot.position(), config_.search_radius_m(),
+                     config_.traverse_clearance_m(), people);
   int best_in_time = -1, best_late = -1;
   double best_score = kInf, best_slack = -kInf;
-  while (!open.empty()) {
-    const auto [c, k] = open.top();
-    open.pop();
-    if (c > cost[k]) continue;
-    const int cx = x0 + k % side, cy = y0 + k / side;
-    const Vec2 here = centre(cx, cy);
-    if (g.InBounds(cx, cy) && costmap_->CellDistance(cx, cy) >= config_.refuge_clearance_m()) {
-      double arrive_s = kInf;  // when the first oncoming person gets near
-      bool off_every_line = true;
-      for (const Oncoming& o : oncoming) {
-        double along = 0.0;
-        if (OffsetFrom(o, here, &along) < config_.refuge_offset_m()) off_every_line = false;
-        arrive_s = std::min(arrive_s,
-                            std::max(0.0, along - config_.refuge_offset_m()) / o.speed);
-      }
-      if (off_every_line) {
-        const double slack = arrive_s - c / config_.speed_mps() - config_.margin_s();
-        const double score = c + (here - goal).norm();
-        if (slack >= 0.0 && score < best_score) {
-          best_score = score;
-          best_in_time = k;
-        }
-        if (slack > best_slack) {
-          best_slack = slack;
-          best_late = k;
-        }
-      }
+  for (const WayTree::Cell& cell : tree.cells()) {
+    if (cell.wall_m < config_.refuge_clearance_m()) continue;
+    double arrive_s = kInf;  // when the first oncoming person gets near
+    bool off_every_line = true;
+    for (const Oncoming& o : oncoming) {
+      double along = 0.0;
+      if (OffsetFrom(o, cell.centre, &along) < config_.refuge_offset_m()) off_every_line = false;
+      arrive_s = std::min(arrive_s, std::max(0.0, along - config_.refuge_offset_m()) / o.speed);
     }
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const int nx = cx + dx, ny = cy + dy;
-        if (nx < x0 || ny < y0 || nx >= x0 + side || ny >= y0 + side) continue;
-        const double nc = c + res * ((dx != 0 && dy != 0) ? M_SQRT2 : 1.0);
-        const int nk = (ny - y0) * side + (nx - x0);
-        if (nc > config_.search_radius_m() || nc >= cost[nk] || !traversable(nx, ny)) continue;
-        cost[nk] = nc;
-        parent[nk] = k;
-        open.push({nc, nk});
-      }
+    if (!off_every_line) continue;
+    const double slack = arrive_s - cell.way_m / config_.speed_mps() - config_.margin_s();
+    const double score = cell.way_m + (cell.centre - goal).norm();
+    if (slack >= 0.0 && score < best_score) {
+      best_score = score;
+      best_in_time = cell.key;
+    }
+    if (slack > best_slack) {
+      best_slack = slack;
+      best_late = cell.key;
     }
   }
   int chosen = best_in_time;
   if (chosen < 0 && best_late >= 0 && best_slack >= -config_.margin_s()) chosen = best_late;
   if (chosen < 0) return false;
-
-  std::vector<int> cells;
-  for (int k = chosen; k >= 0; k = parent[k]) cells.push_back(k);
-  std::reverse(cells.begin(), cells.end());
-  way_.clear();
-  way_.push_back(robot);
-  for (size_t i = 1; i < cells.size(); ++i) {
-    const Vec2 p = centre(x0 + cells[i] % side, y0 + cells[i] / side);
-    const Vec2 from = way_.back().position();
-    way_.push_back({p.x(), p.y(), std::atan2(p.y() - from.y(), p.x() - from.x())});
-  }
+  way_ = tree.WayTo(robot, chosen);
   refuge_ = way_.back().position();
   return true;
 }

@@ -72,10 +72,15 @@ absl::StatusOr<std::unique_ptr<NavigationStack>> NavigationStack::Create(
     ASSIGN_OR_RETURN(GiveWay g, GiveWay::Create(global_planner.give_way(), costmap));
     give_way = std::move(g);
   }
+  std::optional<DoorWait> door_wait;
+  if (global_planner.has_door_wait()) {
+    ASSIGN_OR_RETURN(DoorWait d, DoorWait::Create(global_planner.door_wait(), costmap));
+    door_wait = std::move(d);
+  }
   return std::unique_ptr<NavigationStack>(new NavigationStack(
       costmap, std::move(renderer), std::move(dynamic), std::move(localizer),
       std::move(scheduler), std::move(blockage), std::move(recovery),
-      std::move(ahead), std::move(give_way)));
+      std::move(ahead), std::move(give_way), std::move(door_wait)));
 }
 
 void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
@@ -85,6 +90,7 @@ void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
   if (blockage_) blockage_->Reset(goal.position());
   stuck_ = StuckWatch();
   if (give_way_) give_way_->Reset();
+  if (door_wait_) door_wait_->Reset();
   frame_ = NavigationFrame();
 }
 
@@ -129,9 +135,9 @@ const NavigationFrame& NavigationStack::Update(
   const int plans_before = scheduler_.num_plans();
   if (blockage_) blockage_->Update(time_s, f.localized_pose, f.dynamic_scan);
   if (recovery_) {
-    // Waiting in a refuge (the last update gave way) is not being stuck:
-    // the window starts again when the robot goes on.
-    if (f.giving_way) {
+    // Waiting in a refuge or beside a door (the last update did) is not
+    // being stuck: the window starts again when the robot goes on.
+    if (f.giving_way || f.waiting_at_door) {
       stuck_.started = false;
     } else {
       WatchForStuck(time_s, f.localized_pose);
@@ -170,6 +176,15 @@ const NavigationFrame& NavigationStack::Update(
       f.input.global_path = way;
       f.input.subgoal = scheduler_.sampler().Sample(*way, f.localized_pose, way->back());
       f.giving_way = true;
+    }
+  }
+  f.waiting_at_door = false;
+  if (door_wait_ && !f.giving_way) {
+    if (const Path2* way = door_wait_->Update(time_s, f.localized_pose, scheduler_.path(),
+                                              obstacles_)) {
+      f.input.global_path = way;
+      f.input.subgoal = scheduler_.sampler().Sample(*way, f.localized_pose, way->back());
+      f.waiting_at_door = true;
     }
   }
   return f;

@@ -35,6 +35,7 @@
 #include "planning/global/subgoal_sampler.h"
 #include "planning/local/local_planner.h"
 #include "planning/navigation/blockage_memory.h"
+#include "planning/navigation/door_wait.h"
 #include "planning/navigation/give_way.h"
 
 namespace aio {
@@ -47,6 +48,7 @@ struct NavigationFrame {
   bool has_path = false;
   bool replanned = false;  // the global plan was recomputed this update
   bool giving_way = false;  // input leads to a refuge, not along the plan
+  bool waiting_at_door = false;  // input leads to a spot beside a door
   double global_plan_ms = 0.0;  // time of this update's replan, if any
   double perception_ms = 0.0;   // localization + static + dynamic scan
   LocalPlanInput input;
@@ -75,6 +77,7 @@ class NavigationStack {
     blockage_ = other.blockage_;
     stuck_ = other.stuck_;
     give_way_ = other.give_way_;
+    door_wait_ = other.door_wait_;
     goal_ = other.goal_;
   }
 
@@ -98,6 +101,9 @@ class NavigationStack {
   // Times this episode the robot gave way to oncoming people (null config: 0).
   int num_give_ways() const { return give_way_ ? give_way_->num_give_ways() : 0; }
   const GiveWay* give_way() const { return give_way_ ? &*give_way_ : nullptr; }
+  // Times this episode the robot waited beside a door (null config: 0).
+  int num_door_waits() const { return door_wait_ ? door_wait_->num_waits() : 0; }
+  const DoorWait* door_wait() const { return door_wait_ ? &*door_wait_ : nullptr; }
 
  private:
   NavigationStack(const Costmap* costmap, StaticScanRenderer renderer,
@@ -106,7 +112,8 @@ class NavigationStack {
                   std::optional<BlockageMemory> blockage,
                   std::optional<planning::RecoveryConfig> recovery,
                   std::optional<SubgoalSampler> ahead,
-                  std::optional<GiveWay> give_way)
+                  std::optional<GiveWay> give_way,
+                  std::optional<DoorWait> door_wait)
       : costmap_(costmap),
         renderer_(std::move(renderer)),
         dynamic_(std::move(dynamic)),
@@ -115,7 +122,8 @@ class NavigationStack {
         blockage_(std::move(blockage)),
         recovery_(std::move(recovery)),
         ahead_(std::move(ahead)),
-        give_way_(std::move(give_way)) {}
+        give_way_(std::move(give_way)),
+        door_wait_(std::move(door_wait)) {}
 
   // The stuck recovery's watch: where the robot was when the window began.
   struct StuckWatch {
@@ -136,6 +144,7 @@ class NavigationStack {
   std::optional<planning::RecoveryConfig> recovery_;
   std::optional<SubgoalSampler> ahead_;  // block_ahead_m along the path
   std::optional<GiveWay> give_way_;
+  std::optional<DoorWait> door_wait_;
   StuckWatch stuck_;
   Pose2 goal_;
   Scan sensor_copy_;
