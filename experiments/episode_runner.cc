@@ -40,10 +40,12 @@ void FillTimings(const std::vector<double>& plan_ms,
 }
 
 // What the navigation stack did with the local planner's input this step:
-// "" (followed the global path), give_way, door_wait or door_clear.
+// "" (followed the global path), give_way, door_wait, door_clear or
+// space_time.
 const char* NavigationBehaviour(const NavigationStack& nav) {
   const NavigationFrame& f = nav.frame();
   if (f.giving_way) return "give_way";
+  if (f.space_time) return "space_time";
   if (!f.waiting_at_door) return "";
   return nav.door_wait() != nullptr && nav.door_wait()->clearing() ? "door_clear" : "door_wait";
 }

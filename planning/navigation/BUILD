@@ -46,6 +46,20 @@ cc_library(
 )
 
 cc_library(
+    name = "space_time",
+    srcs = ["space_time.cc"],
+    hdrs = ["space_time.h"],
+    deps = [
+        ":field_checks",
+        ":passage",
+        "//core:geometry",
+        "//perception:costmap",
+        "//planning/global:global_planner_config_cc_proto",
+        "//third_party:absl",
+    ],
+)
+
+cc_library(
     name = "give_way",
     srcs = ["give_way.cc"],
     hdrs = ["give_way.h"],
@@ -68,6 +82,7 @@ cc_library(
         ":door_wait",
         ":field_checks",
         ":give_way",
+        ":space_time",
         "//core:geometry",
         "//core:scan",
         "//core:status_macros",
@@ -117,6 +132,15 @@ cc_test(
     srcs = ["test/door_wait_test.cc"],
     deps = [
         ":door_wait",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "space_time_test",
+    srcs = ["test/space_time_test.cc"],
+    deps = [
+        ":space_time",
         "//third_party:gtest_main",
     ],
 )

@@ -77,10 +77,15 @@ absl::StatusOr<std::unique_ptr<NavigationStack>> NavigationStack::Create(
     ASSIGN_OR_RETURN(DoorWait d, DoorWait::Create(global_planner.door_wait(), costmap));
     door_wait = std::move(d);
   }
+  std::optional<SpaceTime> space_time;
+  if (global_planner.has_space_time()) {
+    ASSIGN_OR_RETURN(SpaceTime st, SpaceTime::Create(global_planner.space_time(), costmap));
+    space_time = std::move(st);
+  }
   return std::unique_ptr<NavigationStack>(new NavigationStack(
       costmap, std::move(renderer), std::move(dynamic), std::move(localizer),
       std::move(scheduler), std::move(blockage), std::move(recovery),
-      std::move(ahead), std::move(give_way), std::move(door_wait)));
+      std::move(ahead), std::move(give_way), std::move(door_wait), std::move(space_time)));
 }
 
 void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
@@ -91,6 +96,7 @@ void NavigationStack::Reset(const Pose2& goal, uint64_t seed) {
   stuck_ = StuckWatch();
   if (give_way_) give_way_->Reset();
   if (door_wait_) door_wait_->Reset();
+  if (space_time_) space_time_->Reset();
   frame_ = NavigationFrame();
 }
 
@@ -137,7 +143,7 @@ const NavigationFrame& NavigationStack::Update(
   if (recovery_) {
     // Waiting in a refuge or beside a door (the last update did) is not
     // being stuck: the window starts again when the robot goes on.
-    if (f.giving_way || f.waiting_at_door) {
+    if (f.giving_way || f.waiting_at_door || f.space_time) {
       stuck_.started = false;
     } else {
       WatchForStuck(time_s, f.localized_pose);
@@ -185,6 +191,14 @@ const NavigationFrame& NavigationStack::Update(
       f.input.global_path = way;
       f.input.subgoal = scheduler_.sampler().Sample(*way, f.localized_pose, way->back());
       f.waiting_at_door = true;
+    }
+  }
+  f.space_time = false;
+  if (space_time_ && !f.giving_way && !f.waiting_at_door) {
+    if (const Path2* way = space_time_->Update(f.localized_pose, scheduler_.path(), obstacles_)) {
+      f.input.global_path = way;
+      f.input.subgoal = way->back();
+      f.space_time = true;
     }
   }
   return f;

@@ -37,6 +37,7 @@
 #include "planning/navigation/blockage_memory.h"
 #include "planning/navigation/door_wait.h"
 #include "planning/navigation/give_way.h"
+#include "planning/navigation/space_time.h"
 
 namespace aio {
 
@@ -49,6 +50,7 @@ struct NavigationFrame {
   bool replanned = false;  // the global plan was recomputed this update
   bool giving_way = false;  // input leads to a refuge, not along the plan
   bool waiting_at_door = false;  // input leads to a spot beside a door
+  bool space_time = false;  // input leads along a way planned round the people
   double global_plan_ms = 0.0;  // time of this update's replan, if any
   double perception_ms = 0.0;   // localization + static + dynamic scan
   LocalPlanInput input;
@@ -78,6 +80,7 @@ class NavigationStack {
     stuck_ = other.stuck_;
     give_way_ = other.give_way_;
     door_wait_ = other.door_wait_;
+    space_time_ = other.space_time_;
     goal_ = other.goal_;
   }
 
@@ -104,6 +107,7 @@ class NavigationStack {
   // Times this episode the robot waited beside a door (null config: 0).
   int num_door_waits() const { return door_wait_ ? door_wait_->num_waits() : 0; }
   const DoorWait* door_wait() const { return door_wait_ ? &*door_wait_ : nullptr; }
+  const SpaceTime* space_time() const { return space_time_ ? &*space_time_ : nullptr; }
 
  private:
   NavigationStack(const Costmap* costmap, StaticScanRenderer renderer,
@@ -113,7 +117,8 @@ class NavigationStack {
                   std::optional<planning::RecoveryConfig> recovery,
                   std::optional<SubgoalSampler> ahead,
                   std::optional<GiveWay> give_way,
-                  std::optional<DoorWait> door_wait)
+                  std::optional<DoorWait> door_wait,
+                  std::optional<SpaceTime> space_time)
       : costmap_(costmap),
         renderer_(std::move(renderer)),
         dynamic_(std::move(dynamic)),
@@ -123,7 +128,8 @@ class NavigationStack {
         recovery_(std::move(recovery)),
         ahead_(std::move(ahead)),
         give_way_(std::move(give_way)),
-        door_wait_(std::move(door_wait)) {}
+        door_wait_(std::move(door_wait)),
+        space_time_(std::move(space_time)) {}
 
   // The stuck recovery's watch: where the robot was when the window began.
   struct StuckWatch {
@@ -145,6 +151,7 @@ class NavigationStack {
   std::optional<SubgoalSampler> ahead_;  // block_ahead_m along the path
   std::optional<GiveWay> give_way_;
   std::optional<DoorWait> door_wait_;
+  std::optional<SpaceTime> space_time_;
   StuckWatch stuck_;
   Pose2 goal_;
   Scan sensor_copy_;
