@@ -127,11 +127,22 @@ cc_test(
     ],
 )
 
+cc_library(
+    name = "two_rooms",
+    testonly = True,
+    hdrs = ["test/two_rooms.h"],
+    deps = [
+        "//core:geometry",
+        "//core:occupancy_grid",
+    ],
+)
+
 cc_test(
     name = "door_wait_test",
     srcs = ["test/door_wait_test.cc"],
     deps = [
         ":door_wait",
+        ":two_rooms",
         "//third_party:gtest_main",
     ],
 )
@@ -141,6 +152,7 @@ cc_test(
     srcs = ["test/space_time_test.cc"],
     deps = [
         ":space_time",
+        ":two_rooms",
         "//third_party:gtest_main",
     ],
 )

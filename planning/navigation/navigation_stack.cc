@@ -175,31 +175,26 @@ const NavigationFrame& NavigationStack::Update(
   f.input.static_scan = &f.static_scan;
   f.input.dynamic_scan = &f.dynamic_scan;
   f.input.lookahead = nullptr;
-  f.giving_way = false;
+  // The behaviours that may lead the local planner elsewhere than along
+  // the plan, the first that does winning: giving way, waiting at a door,
+  // the space-time way.
+  f.giving_way = f.waiting_at_door = f.space_time = false;
+  auto lead = [&](const Path2* way, bool* flag) {
+    if (way == nullptr) return;
+    f.input.global_path = way;
+    f.input.subgoal = scheduler_.sampler().Sample(*way, f.localized_pose, way->back());
+    *flag = true;
+  };
   if (give_way_) {
-    if (const Path2* way = give_way_->Update(time_s, f.localized_pose, scheduler_.path(),
-                                             obstacles_)) {
-      f.input.global_path = way;
-      f.input.subgoal = scheduler_.sampler().Sample(*way, f.localized_pose, way->back());
-      f.giving_way = true;
-    }
+    lead(give_way_->Update(time_s, f.localized_pose, scheduler_.path(), obstacles_),
+         &f.giving_way);
   }
-  f.waiting_at_door = false;
   if (door_wait_ && !f.giving_way) {
-    if (const Path2* way = door_wait_->Update(time_s, f.localized_pose, scheduler_.path(),
-                                              obstacles_)) {
-      f.input.global_path = way;
-      f.input.subgoal = scheduler_.sampler().Sample(*way, f.localized_pose, way->back());
-      f.waiting_at_door = true;
-    }
+    lead(door_wait_->Update(time_s, f.localized_pose, scheduler_.path(), obstacles_),
+         &f.waiting_at_door);
   }
-  f.space_time = false;
   if (space_time_ && !f.giving_way && !f.waiting_at_door) {
-    if (const Path2* way = space_time_->Update(f.localized_pose, scheduler_.path(), obstacles_)) {
-      f.input.global_path = way;
-      f.input.subgoal = way->back();
-      f.space_time = true;
-    }
+    lead(space_time_->Update(f.localized_pose, scheduler_.path(), obstacles_), &f.space_time);
   }
   return f;
 }

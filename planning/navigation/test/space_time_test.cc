@@ -9,41 +9,15 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "planning/navigation/test/two_rooms.h"
 
 namespace aio {
 namespace {
 
-// 12 x 8 m walled round; with `door` > 0, a wall x 5.9-6.1 with a door of
-// that width centred at y = 4 (0.05 m cells).
-OccupancyGrid Rooms(double door) {
-  OccupancyGrid g;
-  g.resolution_m = 0.05;
-  g.width = 240;
-  g.height = 160;
-  g.occupied.assign(g.width * g.height, 0);
-  for (int y = 0; y < g.height; ++y) {
-    for (int x = 0; x < g.width; ++x) {
-      const double cx = (x + 0.5) * g.resolution_m, cy = (y + 0.5) * g.resolution_m;
-      const bool border = cx < 0.1 || cx > 11.9 || cy < 0.1 || cy > 7.9;
-      const bool wall = door > 0.0 && cx > 5.9 && cx < 6.1 && std::abs(cy - 4.0) > door / 2;
-      g.occupied[g.Index(x, y)] = border || wall;
-    }
-  }
-  return g;
-}
-
-DynamicObstacle Person(double x, double y, double vx, double vy = 0.0) {
-  DynamicObstacle p;
-  p.position = Vec2(x, y);
-  p.velocity = Vec2(vx, vy);
-  p.radius = 0.3;
-  return p;
-}
-
 class SpaceTimeTest : public testing::Test {
  protected:
   void Make(double door) {
-    auto costmap = Costmap::Create(Rooms(door), perception::PerceptionConfig());
+    auto costmap = Costmap::Create(TwoRooms(door), perception::PerceptionConfig());
     ASSERT_TRUE(costmap.ok()) << costmap.status();
     costmap_.emplace(*std::move(costmap));
     auto made = SpaceTime::Create(config_, &*costmap_);
