@@ -32,7 +32,7 @@ only up to their end (counted "short" when no way is found by then).
 RUN holds spec.textproto, episodes.csv and trajectories/. Prints a markdown
 table per world: episodes, ways found, the bound with its 95 % Wilson
 interval, and the earliest arrival of the clean ways (median). Needs numpy
-and scipy (python3-numpy, python3-scipy; tools/setup.sh installs them).
+(python3-numpy, with python3-matplotlib from tools/setup.sh).
 """
 
 import argparse
@@ -44,13 +44,34 @@ import re
 import sys
 
 import numpy as np
-from scipy import ndimage
 
 STEP_S = 0.1  # the recordings' step
 # Of every 5 steps (0.5 s) the robot moves one cell on 3: 0.15 m per 0.5 s
 # = 0.3 m/s along the axes at 0.05 m cells; scaled for other speeds below.
-EIGHT = np.ones((3, 3), dtype=bool)
-FOUR = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]], dtype=bool)
+FOUR = [(1, 0), (-1, 0), (0, 1), (0, -1)]
+EIGHT = FOUR + [(1, 1), (1, -1), (-1, 1), (-1, -1)]
+
+
+def dilate(mask, offsets):
+    """mask grown by each (dx, dy) of offsets (cells; nothing wraps round)."""
+    out = mask.copy()
+    h, w = mask.shape
+    for dx, dy in offsets:
+        ys = slice(max(0, dy), h + min(0, dy))
+        yd = slice(max(0, -dy), h + min(0, -dy))
+        xs = slice(max(0, dx), w + min(0, dx))
+        xd = slice(max(0, -dx), w + min(0, -dx))
+        out[ys, xs] |= mask[yd, xd]
+    return out
+
+
+def near_walls(occupied, res, clearance):
+    """Cells whose centre is within `clearance` of a wall cell's edge."""
+    reach = clearance + res / 2.0  # centre to the wall cell's centre
+    n = int(math.ceil(reach / res))
+    disc = [(dx, dy) for dx in range(-n, n + 1) for dy in range(-n, n + 1)
+            if (dx or dy) and math.hypot(dx, dy) * res <= reach]
+    return dilate(occupied, disc)
 
 
 def parse_spec_worlds(spec_text):
@@ -131,9 +152,7 @@ def search(occupied, res, ox, oy, start, goal, agents, limit_s, speed, clearance
            goal_radius):
     """Earliest time (s) a clean way reaches the goal, or None."""
     h, w = occupied.shape
-    # Distance from each cell centre to the nearest wall surface.
-    wall = ndimage.distance_transform_edt(~occupied) * res - res / 2.0
-    free = wall > clearance
+    free = ~near_walls(occupied, res, clearance)
     xs = ox + (np.arange(w) + 0.5) * res
     ys = oy + (np.arange(h) + 0.5) * res
     gx, gy = np.meshgrid(xs, ys)
@@ -152,7 +171,7 @@ def search(occupied, res, ox, oy, start, goal, agents, limit_s, speed, clearance
         credit += moves_per_step
         if credit >= 1.0 - 1e-9:
             credit -= 1.0
-            reach = ndimage.binary_dilation(reach, EIGHT if move_index % 2 == 0 else FOUR)
+            reach = dilate(reach, EIGHT if move_index % 2 == 0 else FOUR)
             move_index += 1
         mask = free.copy()
         for (px, py, pr) in agents.get(k, ()):

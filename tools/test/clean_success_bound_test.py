@@ -1,0 +1,72 @@
+"""tools/clean_success_bound.py: its search finds the straight way at the
+robot's speed when nobody is about, none through a gap narrower than the
+robot's collision range or a door someone stands in, and a later one behind
+a person walking through the door."""
+
+import os
+import sys
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import clean_success_bound as bound  # noqa: E402
+
+RES = 0.05
+
+
+def rooms(door):
+    """12 x 8 m walled round, a wall at x 5.9-6.1 with a door of `door`
+    centred at y = 4 (occupied[y, x], y up)."""
+    h, w = 160, 240
+    ys = (np.arange(h) + 0.5) * RES
+    xs = (np.arange(w) + 0.5) * RES
+    gx, gy = np.meshgrid(xs, ys)
+    border = (gx < 0.1) | (gx > 11.9) | (gy < 0.1) | (gy > 7.9)
+    wall = (gx > 5.9) & (gx < 6.1) & (np.abs(gy - 4.0) > door / 2)
+    return border | wall
+
+
+def walk(start, velocity, seconds, radius=0.3):
+    """A person's positions at every step of `seconds`, as the recordings'
+    by-step dictionary."""
+    steps = int(round(seconds / bound.STEP_S))
+    return {k: [(start[0] + velocity[0] * k * bound.STEP_S,
+                 start[1] + velocity[1] * k * bound.STEP_S, radius)]
+            for k in range(steps + 1)}
+
+
+def search(occupied, agents, start=(2.0, 4.0), goal=(10.0, 4.0), limit=120.0):
+    return bound.search(occupied, RES, 0.0, 0.0, start, goal, agents, limit,
+                        speed=0.3, clearance=0.355, goal_radius=0.5)
+
+
+class SearchTest(unittest.TestCase):
+    def test_alone_the_way_is_straight_and_at_speed(self):
+        arrival = search(rooms(1.2), {})
+        self.assertIsNotNone(arrival)
+        self.assertAlmostEqual(arrival, (8.0 - 0.5) / 0.3, delta=1.0)
+
+    def test_no_way_through_a_gap_narrower_than_the_collision_range(self):
+        self.assertIsNone(search(rooms(0.6), {}))  # 0.6 < 2 x 0.355
+
+    def test_no_way_past_someone_standing_in_the_door(self):
+        self.assertIsNone(search(rooms(1.2), walk((6.0, 4.0), (0.0, 0.0), 120.0)))
+
+    def test_a_later_way_behind_someone_walking_through(self):
+        alone = search(rooms(1.2), {})
+        # Coming through the door towards the robot (in it from 10 s to 14
+        # s, when the robot would get there), then on past it.
+        agents = walk((9.6, 4.0), (-0.3, 0.0), 120.0)
+        arrival = search(rooms(1.2), agents)
+        self.assertIsNotNone(arrival)
+        self.assertGreater(arrival, alone)
+
+    def test_wilson_interval(self):
+        lo, hi = bound.wilson(20, 20)
+        self.assertAlmostEqual(lo, 0.839, places=3)
+        self.assertEqual(hi, 1.0)
+
+
+if __name__ == "__main__":
+    unittest.main()
