@@ -95,13 +95,35 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
-def load_map(root, name):
-    """(image, extent) of data/arena_eval/maps/<name>/map.yaml, or None."""
+def map_yaml(root, run, name):
+    """The ROS map YAML of world `name`: its scenario's map_path when the
+    run's spec gives the world an arena-tools scenario, else
+    data/arena_eval/maps/<name>/map.yaml; None when neither exists."""
+    spec = os.path.join(run, "spec.textproto")
+    if os.path.exists(spec):
+        text = open(spec).read()
+        m = re.search(r'name:\s*"%s"\s*arena_scenario\s*\{[^}]*json_path:\s*"([^"]+)"'
+                      % re.escape(name), text)
+        if m and os.path.exists(os.path.join(root, m.group(1))):
+            import json
+            with open(os.path.join(root, m.group(1))) as f:
+                yaml = os.path.join(root, json.load(f).get("map_path", ""))
+            if os.path.isfile(yaml):
+                return yaml
     yaml = os.path.join(root, "data/arena_eval/maps", name, "map.yaml")
-    if not os.path.exists(yaml):
+    return yaml if os.path.exists(yaml) else None
+
+
+def load_map(root, run, name):
+    """(image, extent) of world `name`'s map (map_yaml), or None."""
+    yaml = map_yaml(root, run, name)
+    if yaml is None:
         return None
     fields = dict(re.findall(r"^(\w+):\s*(.+)$", open(yaml).read(), re.M))
-    image = mpimg.imread(os.path.join(os.path.dirname(yaml), fields["image"].strip()))
+    try:
+        image = mpimg.imread(os.path.join(os.path.dirname(yaml), fields["image"].strip()))
+    except (OSError, ValueError):
+        return None  # an image format this matplotlib cannot read: no background
     res = float(fields["resolution"])
     ox, oy = [float(v) for v in fields["origin"].strip("[] ").split(",")[:2]]
     h, w = image.shape[:2]
@@ -146,7 +168,7 @@ def plot_trajectories(run, root, out_dir):
                                  squeeze=False)
         drivers = set()
         for ax, cell in zip(axes.flat, cells):
-            background = load_map(root, cell[1])
+            background = load_map(root, run, cell[1])
             if background:
                 ax.imshow(background[0], extent=background[1], cmap="gray",
                           origin="upper")
