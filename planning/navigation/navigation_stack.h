@@ -11,7 +11,10 @@
 //   the global planner, which then plans round (RecoveryConfig). With
 //   global_planner.give_way the local planner is led into a niche or side
 //   room while people come head-on through a narrow passage, and waits
-//   there until they are by (give_way.h).
+//   there until they are by (give_way.h); with global_planner.door_wait to
+//   a spot beside a door while people are about to use it (door_wait.h);
+//   with global_planner.space_time along a way planned round where the
+//   people will be (space_time.h) -- the first of the three that leads wins.
 // No simulator here: callers pass the sensor scan, pose and velocity.
 //
 // Update() returns a frame whose LocalPlanInput points into this object; it
