@@ -30,6 +30,7 @@ A training run (metrics.csv, eval.csv):
 import argparse
 import csv
 import glob
+import json
 import os
 import re
 import sys
@@ -105,7 +106,6 @@ def map_yaml(root, run, name):
         m = re.search(r'name:\s*"%s"\s*arena_scenario\s*\{[^}]*json_path:\s*"([^"]+)"'
                       % re.escape(name), text)
         if m and os.path.exists(os.path.join(root, m.group(1))):
-            import json
             with open(os.path.join(root, m.group(1))) as f:
                 yaml = os.path.join(root, json.load(f).get("map_path", ""))
             if os.path.isfile(yaml):

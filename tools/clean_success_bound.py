@@ -38,6 +38,7 @@ interval, and the earliest arrival of the clean ways (median). Needs numpy
 import argparse
 import csv
 import glob
+import json
 import math
 import os
 import re
@@ -112,7 +113,6 @@ def read_pgm(path):
 
 def load_map(root, json_path):
     """(occupied[y, x] with y up, resolution, origin_x, origin_y)."""
-    import json
     with open(os.path.join(root, json_path)) as f:
         scenario = json.load(f)
     yaml_path = os.path.join(root, scenario["map_path"])

@@ -129,6 +129,17 @@ std::optional<DoorWait::Door> DoorWait::FindDoor(const Pose2& robot, const Path2
   return std::nullopt;
 }
 
+bool DoorWait::WalksThrough(const Vec2& middle, const DynamicObstacle& p, Vec2* heading,
+                            double* ahead) const {
+  const double speed = p.velocity.norm();
+  if (speed < config_.min_speed_mps()) return false;
+  *heading = p.velocity / speed;
+  const Vec2 to_door = middle - p.position;
+  *ahead = to_door.dot(*heading);
+  const double lateral = std::abs(to_door.x() * heading->y() - to_door.y() * heading->x());
+  return lateral <= config_.lane_width_m() && std::abs(*ahead) <= config_.lane_reach_m();
+}
+
 std::vector<DynamicObstacle> DoorWait::InTheWay(const Door& door, const Vec2& robot,
                                                 const std::vector<DynamicObstacle>& people,
                                                 bool catching_up_only) const {
@@ -141,10 +152,9 @@ std::vector<DynamicObstacle> DoorWait::InTheWay(const Door& door, const Vec2& ro
       if (!catching_up_only && to_door.norm() < config_.lane_width_m()) out.push_back(p);
       continue;
     }
-    const Vec2 heading = p.velocity / speed;
-    const double ahead = to_door.dot(heading);  // their way to the door's middle
-    const double lateral = std::abs(to_door.x() * heading.y() - to_door.y() * heading.x());
-    if (lateral > config_.lane_width_m() || std::abs(ahead) > config_.lane_reach_m()) continue;
+    Vec2 heading;
+    double ahead;  // their way to the door's middle
+    if (!WalksThrough(door.middle, p, &heading, &ahead)) continue;
     const bool soon = ahead > 0.0 && ahead / speed <= config_.horizon_s();
     const double along = heading.dot(door.along);
     bool in_the_way;
@@ -171,19 +181,13 @@ std::vector<DynamicObstacle> DoorWait::InTheWay(const Door& door, const Vec2& ro
   return out;
 }
 
-std::vector<DynamicObstacle> DoorWait::Users(const Door& door,
+std::vector<DynamicObstacle> DoorWait::Users(const Vec2& middle,
                                              const std::vector<DynamicObstacle>& people) const {
   std::vector<DynamicObstacle> out;
+  Vec2 heading;
+  double ahead;
   for (const DynamicObstacle& p : people) {
-    const double speed = p.velocity.norm();
-    if (speed < config_.min_speed_mps()) continue;
-    const Vec2 heading = p.velocity / speed;
-    const Vec2 to_door = door.middle - p.position;
-    const double lateral = std::abs(to_door.x() * heading.y() - to_door.y() * heading.x());
-    if (lateral <= config_.lane_width_m() &&
-        std::abs(to_door.dot(heading)) <= config_.lane_reach_m()) {
-      out.push_back(p);
-    }
+    if (WalksThrough(middle, p, &heading, &ahead)) out.push_back(p);
   }
   return out;
 }
@@ -253,7 +257,7 @@ const Path2* DoorWait::Update(double time_s, const Pose2& robot, const Path2& pa
       passing_.reset();  // out of its mouth (or off elsewhere): forget it
     } else if (past >= kSpotBeforeDoorM && state_ != State::kClearing) {
       // Through, in its mouth: off the way of whoever else uses the door.
-      const std::vector<DynamicObstacle> users = Users(*passing_, people);
+      const std::vector<DynamicObstacle> users = Users(passing_->middle, people);
       const Vec2 goal = path.empty() ? r : path.back().position();
       if (!users.empty() && !OffTheirWay(r, users) &&
           FindSpot(robot, *passing_, users, people, &goal)) {
@@ -267,8 +271,7 @@ const Path2* DoorWait::Update(double time_s, const Pose2& robot, const Path2& pa
     }
   }
   if (state_ == State::kClearing) {
-    const std::vector<DynamicObstacle> users =
-        Users(Door{door_, Vec2::UnitX(), 0.0}, people);
+    const std::vector<DynamicObstacle> users = Users(door_, people);
     if (!users.empty() && !OffTheirWay(r, users) && time_s - since_s_ <= config_.max_wait_s() &&
         time_s >= since_s_) {
       return &way_;

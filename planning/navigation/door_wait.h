@@ -76,9 +76,9 @@ class DoorWait {
   std::vector<DynamicObstacle> InTheWay(const Door& door, const Vec2& robot,
                                         const std::vector<DynamicObstacle>& people,
                                         bool catching_up_only = false) const;
-  // The people walking through `door` (either way, any time within
-  // lane_reach_m of it).
-  std::vector<DynamicObstacle> Users(const Door& door,
+  // The people walking through the door whose middle is `middle` (either
+  // way, any time within lane_reach_m of it).
+  std::vector<DynamicObstacle> Users(const Vec2& middle,
                                      const std::vector<DynamicObstacle>& people) const;
 
  private:
@@ -91,6 +91,11 @@ class DoorWait {
   DoorWait(const planning::DoorWaitConfig& config, const Costmap* costmap)
       : config_(config), costmap_(costmap) {}
 
+  // Whether `p` walks (min_speed_mps or more) on a line that passes within
+  // lane_width_m of `middle`, lane_reach_m along it; fills their heading and
+  // their way (m) to `middle` along it.
+  bool WalksThrough(const Vec2& middle, const DynamicObstacle& p, Vec2* heading,
+                    double* ahead) const;
   // Whether `p` keeps clear_offset_m from the lines of walk of `in_the_way`.
   bool OffTheirWay(const Vec2& p, const std::vector<DynamicObstacle>& in_the_way) const;
   // Fills way_ and spot_ with a spot off the way of `in_the_way`: on the
