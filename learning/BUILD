@@ -29,6 +29,7 @@ cc_library(
         "//learning/planners/rlca:rlca_planner",
         "//learning/switch:learned_switch",
         "//planning/local/dwa:dwa_planner",
+        "//planning/local/lattice:lattice_planner",
         "//planning/local/mpc:mpc_planner",
         "//planning/local/straight_line:straight_line_planner",
         "//planning/local/teb:teb_planner",

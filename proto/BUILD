@@ -10,6 +10,7 @@ proto_library(
         "//learning/planners/drl:drl_config_proto",
         "//learning/planners/rlca:rlca_config_proto",
         "//planning/local/dwa:dwa_config_proto",
+        "//planning/local/lattice:lattice_config_proto",
         "//planning/local/mpc:mpc_config_proto",
         "//planning/local/safety:safety_filter_config_proto",
         "//planning/local/straight_line:straight_line_config_proto",

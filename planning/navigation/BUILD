@@ -55,6 +55,7 @@ cc_library(
         "//core:geometry",
         "//perception:costmap",
         "//planning/global:global_planner_config_cc_proto",
+        "//planning/local/common:people_prediction",
         "//third_party:absl",
     ],
 )

@@ -12,17 +12,6 @@ namespace {
 
 // Largest grid side (cells): the search is skipped beyond it.
 constexpr int kMaxSide = 600;
-// A person walking at least this fast has a heading; one whose heading
-// turns by more than kTurnCos from the last has turned back there.
-constexpr double kWalkingMps = 0.25;
-constexpr double kTurnCos = -0.5;
-// A turning point is on a person's line ahead when within this of it.
-constexpr double kOnLineM = 0.5;
-// Turns this close together are one.
-constexpr double kSameTurnM = 0.5;
-// At most this many turns are followed in one prediction.
-constexpr int kMaxBounces = 6;
-
 }  // namespace
 
 absl::Status CheckSpaceTimeConfig(const planning::SpaceTimeConfig& c) {
@@ -54,7 +43,7 @@ absl::StatusOr<SpaceTime> SpaceTime::Create(const planning::SpaceTimeConfig& con
 }
 
 void SpaceTime::Reset() {
-  memory_.clear();
+  prediction_.Reset();
   way_.clear();
   leading_ = false;
   num_led_ = 0;
@@ -109,7 +98,7 @@ std::vector<Vec2> SpaceTime::Search(const Vec2& from, const Vec2& target,
     std::fill(blocked.begin(), blocked.end(), 0);
     for (size_t q = 0; q < people.size(); ++q) {
       const DynamicObstacle& p = people[q];
-      const Vec2 at = Predict(people, q, t);
+      const Vec2 at = prediction_.Predict(people, q, t);
       const double r = p.radius + config_.person_clearance_m() + 0.5 * p.velocity.norm() * step_s;
       const int i0 = std::max(0, static_cast<int>((at.x() - r - x0) / res));
       const int i1 = std::min(w - 1, static_cast<int>((at.x() + r - x0) / res));
@@ -178,68 +167,10 @@ std::vector<Vec2> SpaceTime::Search(const Vec2& from, const Vec2& target,
   return way;
 }
 
-const std::vector<Vec2>& SpaceTime::turns(size_t index) const {
-  static const std::vector<Vec2> kNone;
-  return index < memory_.size() ? memory_[index].turns : kNone;
-}
-
-void SpaceTime::Remember(const std::vector<DynamicObstacle>& people) {
-  if (!config_.remember_turns()) return;
-  if (memory_.size() < people.size()) memory_.resize(people.size());
-  for (size_t q = 0; q < people.size(); ++q) {
-    const double speed = people[q].velocity.norm();
-    if (speed < kWalkingMps) continue;
-    const Vec2 heading = people[q].velocity / speed;
-    Memory& m = memory_[q];
-    if (m.heading.squaredNorm() > 0.0 && heading.dot(m.heading) < kTurnCos) {
-      const Vec2& at = people[q].position;
-      bool known = false;
-      for (Vec2& t : m.turns) {
-        if ((t - at).norm() < kSameTurnM) {
-          t = 0.5 * (t + at);
-          known = true;
-        }
-      }
-      if (!known) m.turns.push_back(at);
-    }
-    m.heading = heading;
-  }
-}
-
-Vec2 SpaceTime::Predict(const std::vector<DynamicObstacle>& people, size_t index,
-                        double t) const {
-  const DynamicObstacle& p = people[index];
-  const double speed = p.velocity.norm();
-  const std::vector<Vec2>& seen = turns(index);
-  if (seen.empty() || speed < kWalkingMps) {
-    return p.position + std::min(t, config_.prediction_s()) * p.velocity;
-  }
-  // Walk on, turning back at the turning points met on the line.
-  Vec2 at = p.position, heading = p.velocity / speed;
-  double left = t;
-  for (int bounce = 0; bounce < kMaxBounces; ++bounce) {
-    double next = std::numeric_limits<double>::infinity();
-    for (const Vec2& turn : seen) {
-      const Vec2 d = turn - at;
-      const double along = d.dot(heading);
-      const double lateral = std::abs(d.x() * heading.y() - d.y() * heading.x());
-      if (along > 1e-6 && lateral < kOnLineM) next = std::min(next, along);
-    }
-    if (!std::isfinite(next)) {
-      return at + std::min(left, config_.prediction_s()) * speed * heading;  // as unseen
-    }
-    if (next / speed >= left) return at + left * speed * heading;
-    at += next * heading;
-    left -= next / speed;
-    heading = -heading;
-  }
-  return at;
-}
-
 const Path2* SpaceTime::Update(const Pose2& robot, const Path2& path,
                                const std::vector<DynamicObstacle>& people) {
   leading_ = false;
-  Remember(people);
+  prediction_.Remember(people);
   if (path.size() < 2) return nullptr;
   const Vec2 r = robot.position();
   const Vec2 goal = path.back().position();

@@ -29,6 +29,7 @@
 #include "absl/status/statusor.h"
 #include "core/geometry.h"
 #include "perception/costmap.h"
+#include "planning/local/common/people_prediction.h"
 #include "planning/global/global_planner_config.pb.h"
 
 namespace aio {
@@ -61,25 +62,18 @@ class SpaceTime {
   std::vector<Vec2> Search(const Vec2& from, const Vec2& target,
                            const std::vector<DynamicObstacle>& people) const;
 
-  // Where person `index` of `people` (the obstacle list's order) is
-  // predicted `t` s from now.
-  Vec2 Predict(const std::vector<DynamicObstacle>& people, size_t index, double t) const;
-  // Watches the people for turning back (called by Update()).
-  void Remember(const std::vector<DynamicObstacle>& people);
-  // The places person `index` was seen turning back this episode.
-  const std::vector<Vec2>& turns(size_t index) const;
+  // The people's prediction (velocity, remembered turns), fed by Update().
+  const PeoplePrediction& prediction() const { return prediction_; }
 
  private:
   SpaceTime(const planning::SpaceTimeConfig& config, const Costmap* costmap)
-      : config_(config), costmap_(costmap) {}
+      : config_(config),
+        costmap_(costmap),
+        prediction_(config.prediction_s(), config.remember_turns()) {}
 
   planning::SpaceTimeConfig config_;
   const Costmap* costmap_;
-  struct Memory {
-    Vec2 heading = Vec2::Zero();  // last walking direction (unit), zero before
-    std::vector<Vec2> turns;
-  };
-  std::vector<Memory> memory_;
+  PeoplePrediction prediction_;
   Path2 way_;
   bool leading_ = false;
   int num_led_ = 0;

@@ -75,3 +75,25 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# Where tracked people will be (velocity, remembered turning points): for
+# the lattice planner and the navigation stack's space-time ways.
+cc_library(
+    name = "people_prediction",
+    srcs = ["people_prediction.cc"],
+    hdrs = ["people_prediction.h"],
+    visibility = [
+        "//planning/local:__subpackages__",
+        "//planning/navigation:__subpackages__",
+    ],
+    deps = ["//core:geometry"],
+)
+
+cc_test(
+    name = "people_prediction_test",
+    srcs = ["test/people_prediction_test.cc"],
+    deps = [
+        ":people_prediction",
+        "//third_party:gtest_main",
+    ],
+)

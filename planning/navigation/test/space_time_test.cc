@@ -104,32 +104,14 @@ TEST_F(SpaceTimeTest, LeadsOnlyWithPeopleNear) {
   EXPECT_EQ(space_time_->Update({9.5, 4.0, 0.0}, path, {Person(9.0, 3.0, 0.0)}), nullptr);
 }
 
-TEST_F(SpaceTimeTest, PredictsAPacingPersonTurningWhereTheyTurnedBefore) {
+TEST_F(SpaceTimeTest, RemembersTurnsUntilReset) {
   Make(0.0);
-  // Unseen turning: walks on for prediction_s, then stands.
-  std::vector<DynamicObstacle> people = {Person(7.0, 4.0, 0.5)};
-  EXPECT_NEAR(space_time_->Predict(people, 0, 2.0).x(), 8.0, 1e-9);
-  EXPECT_NEAR(space_time_->Predict(people, 0, 100.0).x(),
-              7.0 + 0.5 * config_.prediction_s(), 1e-9);
-  // Seen walking to x = 9 and back.
-  space_time_->Remember({Person(8.9, 4.0, 0.5)});
-  space_time_->Remember({Person(9.0, 4.0, -0.5)});
-  ASSERT_EQ(space_time_->turns(0).size(), 1u);
-  EXPECT_NEAR(space_time_->turns(0)[0].x(), 9.0, 1e-9);
-  people = {Person(7.0, 4.0, 0.5)};
-  // 2 m to the turn, 2 m back: where it started, 8 s on.
-  EXPECT_NEAR(space_time_->Predict(people, 0, 8.0).x(), 7.0, 1e-9);
-  EXPECT_NEAR(space_time_->Predict(people, 0, 6.0).x(), 8.0, 1e-9);
-  // Walking the other way, away from the turn: on as before.
-  people = {Person(7.0, 4.0, -0.5)};
-  EXPECT_NEAR(space_time_->Predict(people, 0, 4.0).x(), 5.0, 1e-9);
-  // Someone else's line does not pass the turn.
-  people = {Person(7.0, 6.0, 0.5)};
-  EXPECT_NEAR(space_time_->Predict(people, 0, 8.0).x(), 7.0 + 0.5 * config_.prediction_s(),
-              1e-9);
-  // A new episode forgets.
+  const Path2 path = {{1.0, 4.0, 0.0}, {9.0, 4.0, 0.0}};
+  space_time_->Update({1.0, 4.0, 0.0}, path, {Person(8.9, 4.0, 0.5)});
+  space_time_->Update({1.0, 4.0, 0.0}, path, {Person(9.0, 4.0, -0.5)});
+  ASSERT_EQ(space_time_->prediction().turns(0).size(), 1u);
   space_time_->Reset();
-  EXPECT_TRUE(space_time_->turns(0).empty());
+  EXPECT_TRUE(space_time_->prediction().turns(0).empty());
 }
 
 TEST(SpaceTimeConfigTest, BadFieldNamed) {

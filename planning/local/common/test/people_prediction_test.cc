@@ -1,0 +1,77 @@
+// PeoplePrediction: velocity held for hold_s, then standing; a person seen
+// turning back is predicted to turn at the same place again, and only on
+// their own line.
+
+#include "planning/local/common/people_prediction.h"
+
+#include <vector>
+
+#include "gtest/gtest.h"
+
+namespace aio {
+namespace {
+
+DynamicObstacle Walker(double x, double y, double vx) {
+  DynamicObstacle p;
+  p.position = Vec2(x, y);
+  p.velocity = Vec2(vx, 0.0);
+  return p;
+}
+
+TEST(PeoplePredictionTest, PacingPersonTurnsWhereTheyTurnedBefore) {
+  constexpr double kHold = 6.0;
+  PeoplePrediction prediction(kHold, /*remember_turns=*/true);
+  // Unseen turning: walks on for hold_s, then stands.
+  std::vector<DynamicObstacle> people = {Walker(7.0, 4.0, 0.5)};
+  EXPECT_NEAR(prediction.Predict(people, 0, 2.0).x(), 8.0, 1e-9);
+  EXPECT_NEAR(prediction.Predict(people, 0, 100.0).x(), 7.0 + 0.5 * kHold, 1e-9);
+  // Seen walking to x = 9 and back.
+  prediction.Remember({Walker(8.9, 4.0, 0.5)});
+  prediction.Remember({Walker(9.0, 4.0, -0.5)});
+  ASSERT_EQ(prediction.turns(0).size(), 1u);
+  EXPECT_NEAR(prediction.turns(0)[0].x(), 9.0, 1e-9);
+  people = {Walker(7.0, 4.0, 0.5)};
+  // 2 m to the turn, 2 m back: where it started, 8 s on.
+  EXPECT_NEAR(prediction.Predict(people, 0, 8.0).x(), 7.0, 1e-9);
+  EXPECT_NEAR(prediction.Predict(people, 0, 6.0).x(), 8.0, 1e-9);
+  // Walking the other way, away from the turn: on as before.
+  people = {Walker(7.0, 4.0, -0.5)};
+  EXPECT_NEAR(prediction.Predict(people, 0, 4.0).x(), 5.0, 1e-9);
+  // Someone else's line does not pass the turn.
+  people = {Walker(7.0, 6.0, 0.5)};
+  EXPECT_NEAR(prediction.Predict(people, 0, 8.0).x(), 7.0 + 0.5 * kHold, 1e-9);
+  // A new episode forgets.
+  prediction.Reset();
+  EXPECT_TRUE(prediction.turns(0).empty());
+}
+
+TEST(PeoplePredictionTest, SlowedDownAtATurnWalksBackTheWayTheyCame) {
+  PeoplePrediction prediction(6.0, /*remember_turns=*/true);
+  // Pacing between x = 5 and x = 9, now walking up to 9 again.
+  for (const DynamicObstacle& seen : {Walker(8.9, 4.0, 0.5), Walker(9.0, 4.0, -0.5),
+                                      Walker(5.0, 4.0, -0.5), Walker(5.0, 4.0, 0.5),
+                                      Walker(8.8, 4.0, 0.5)}) {
+    prediction.Remember({seen});
+  }
+  ASSERT_EQ(prediction.turns(0).size(), 2u);
+  // Slowed down at 9 (0.1 m/s, below walking): back towards 5 at 0.5 m/s,
+  // and at 5 back again.
+  std::vector<DynamicObstacle> people = {Walker(9.0, 4.0, 0.1)};
+  prediction.Remember(people);
+  EXPECT_NEAR(prediction.Predict(people, 0, 4.0).x(), 7.0, 1e-9);
+  EXPECT_NEAR(prediction.Predict(people, 0, 10.0).x(), 6.0, 1e-9);
+  // Slow anywhere else: velocity held.
+  people = {Walker(7.0, 4.0, 0.1)};
+  EXPECT_NEAR(prediction.Predict(people, 0, 4.0).x(), 7.4, 1e-9);
+}
+
+TEST(PeoplePredictionTest, WithoutMemoryVelocityIsHeld) {
+  PeoplePrediction prediction(3.0, /*remember_turns=*/false);
+  prediction.Remember({Walker(8.9, 4.0, 0.5)});
+  prediction.Remember({Walker(9.0, 4.0, -0.5)});
+  EXPECT_TRUE(prediction.turns(0).empty());
+  EXPECT_NEAR(prediction.Predict({Walker(7.0, 4.0, 0.5)}, 0, 8.0).x(), 8.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace aio

@@ -1,0 +1,390 @@
+#include "planning/local/lattice/lattice_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <tuple>
+
+#include "absl/container/flat_hash_map.h"
+#include "planning/local/common/path_window.h"
+#include "planning/local/config_check.h"
+#include "planning/local/local_planner_registry.h"
+
+namespace aio {
+namespace {
+
+// Largest route grid side (cells); beyond it the heuristic is straight-line.
+constexpr int kMaxRouteSide = 500;
+
+double Sq(double x) { return x * x; }
+
+double Approach(double value, double target, double max_step) {
+  return value + std::clamp(target - value, -max_step, max_step);
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
+    const proto::LocalPlannerConfig& config, const RobotModel& robot) {
+  const planning::LatticeConfig& c = config.lattice();
+  constexpr absl::string_view kName = "lattice";
+  const absl::Status checks[] = {
+      CheckConfigField(kName, c.step_s() > 0.0, "step_s", c.step_s(), "> 0"),
+      CheckConfigField(kName, c.horizon_s() >= c.step_s(), "horizon_s", c.horizon_s(),
+                       ">= step_s"),
+      CheckConfigField(kName, c.horizon_s() / c.step_s() <= 200.0, "horizon_s", c.horizon_s(),
+                       "<= 200 steps of step_s"),
+      CheckConfigField(kName, c.target_ahead_m() > 0.0, "target_ahead_m", c.target_ahead_m(),
+                       "> 0"),
+      CheckConfigField(kName, c.target_radius_m() > 0.0, "target_radius_m",
+                       c.target_radius_m(), "> 0"),
+      CheckConfigField(kName, c.cell_m() > 0.0, "cell_m", c.cell_m(), "> 0"),
+      CheckConfigField(kName, c.heading_bins() >= 4, "heading_bins", c.heading_bins(), ">= 4"),
+      CheckConfigField(kName, c.max_expansions() >= 1, "max_expansions", c.max_expansions(),
+                       ">= 1"),
+      CheckConfigField(kName, c.person_margin_m() >= 0.0, "person_margin_m",
+                       c.person_margin_m(), ">= 0"),
+      CheckConfigField(kName, c.person_clearance_m() > 0.0, "person_clearance_m",
+                       c.person_clearance_m(), "> 0"),
+      CheckConfigField(kName, c.person_weight() >= 0.0, "person_weight", c.person_weight(),
+                       ">= 0"),
+      CheckConfigField(kName, c.clearance_growth_mps() >= 0.0, "clearance_growth_mps",
+                       c.clearance_growth_mps(), ">= 0"),
+      CheckConfigField(kName, c.wall_margin_m() >= 0.0, "wall_margin_m", c.wall_margin_m(),
+                       ">= 0"),
+      CheckConfigField(kName, c.wall_clearance_m() > 0.0, "wall_clearance_m",
+                       c.wall_clearance_m(), "> 0"),
+      CheckConfigField(kName, c.wall_weight() >= 0.0, "wall_weight", c.wall_weight(), ">= 0"),
+      CheckConfigField(kName, c.prediction_s() >= 0.0, "prediction_s", c.prediction_s(),
+                       ">= 0"),
+      CheckConfigField(kName, c.people_range_m() > 0.0, "people_range_m", c.people_range_m(),
+                       "> 0"),
+      CheckConfigField(kName, c.grid_margin_m() >= 0.0, "grid_margin_m", c.grid_margin_m(),
+                       ">= 0"),
+      CheckConfigField(kName, c.substeps() >= 1, "substeps", c.substeps(), ">= 1"),
+      CheckConfigField(kName, c.escape_weight() >= 0.0, "escape_weight", c.escape_weight(),
+                       ">= 0"),
+      CheckConfigField(kName, c.reverse_weight() >= 0.0, "reverse_weight", c.reverse_weight(),
+                       ">= 0"),
+  };
+  if (absl::Status s = FirstError(checks); !s.ok()) return s;
+  return std::unique_ptr<LocalPlanner>(
+      new LatticePlanner(LocalPlannerLabel(config), robot, c));
+}
+
+Vec2 LatticePlanner::Target(const LocalPlanInput& input) const {
+  const Path2 none;
+  const Path2& path = input.global_path->size() >= 2 ? *input.global_path : none;
+  // Along the path towards the goal (the subgoal when there is no path).
+  const Pose2& end = path.empty() ? input.subgoal : input.goal;
+  return PathWindow(input.pose, path, end, config_.target_ahead_m()).end();
+}
+
+void LatticePlanner::BuildRoute(const Costmap& costmap, const Vec2& from,
+                                const Vec2& target) {
+  const OccupancyGrid& g = costmap.grid();
+  const double res = config_.cell_m();
+  const double margin = config_.grid_margin_m() + config_.horizon_s() * robot().v_max_mps;
+  const double x0 = std::max(g.origin_x_m, std::min(from.x(), target.x()) - margin);
+  const double y0 = std::max(g.origin_y_m, std::min(from.y(), target.y()) - margin);
+  const double x1 = std::min(g.origin_x_m + g.width * g.resolution_m,
+                             std::max(from.x(), target.x()) + margin);
+  const double y1 = std::min(g.origin_y_m + g.height * g.resolution_m,
+                             std::max(from.y(), target.y()) + margin);
+  route_x0_ = x0;
+  route_y0_ = y0;
+  route_w_ = static_cast<int>(std::ceil((x1 - x0) / res));
+  route_h_ = static_cast<int>(std::ceil((y1 - y0) / res));
+  if (route_w_ <= 0 || route_h_ <= 0 || route_w_ > kMaxRouteSide || route_h_ > kMaxRouteSide) {
+    route_w_ = route_h_ = 0;
+    route_.clear();
+    return;
+  }
+  const int n = route_w_ * route_h_;
+  route_.assign(n, -1.0f);
+  const double clear = robot().radius_m + config_.wall_margin_m();
+  std::vector<uint8_t> free(n);
+  for (int k = 0; k < n; ++k) {
+    free[k] = costmap.DistanceAt(x0 + (k % route_w_ + 0.5) * res,
+                                 y0 + (k / route_w_ + 0.5) * res) >= clear;
+  }
+  const int ti = std::clamp(static_cast<int>((target.x() - x0) / res), 0, route_w_ - 1);
+  const int tj = std::clamp(static_cast<int>((target.y() - y0) / res), 0, route_h_ - 1);
+  using Entry = std::pair<float, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  const int start = tj * route_w_ + ti;
+  route_[start] = 0.0f;
+  open.push({0.0f, start});
+  const float diagonal = static_cast<float>(res * std::sqrt(2.0));
+  while (!open.empty()) {
+    const auto [d, c] = open.top();
+    open.pop();
+    if (d > route_[c]) continue;
+    const int i = c % route_w_, j = c / route_w_;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        if (di == 0 && dj == 0) continue;
+        const int ni = i + di, nj = j + dj;
+        if (ni < 0 || nj < 0 || ni >= route_w_ || nj >= route_h_) continue;
+        const int nc = nj * route_w_ + ni;
+        if (!free[nc]) continue;
+        // No corner cutting past a wall.
+        if (di != 0 && dj != 0 && (!free[j * route_w_ + ni] || !free[nj * route_w_ + i])) {
+          continue;
+        }
+        const float nd = d + (di != 0 && dj != 0 ? diagonal : static_cast<float>(res));
+        if (route_[nc] < 0.0f || nd < route_[nc]) {
+          route_[nc] = nd;
+          open.push({nd, nc});
+        }
+      }
+    }
+  }
+}
+
+double LatticePlanner::Heuristic(double x, double y) const {
+  const double straight = std::hypot(x - target_.x(), y - target_.y());
+  double metres = straight;
+  if (route_w_ > 0) {
+    const int i = static_cast<int>(std::floor((x - route_x0_) / config_.cell_m()));
+    const int j = static_cast<int>(std::floor((y - route_y0_) / config_.cell_m()));
+    if (i >= 0 && j >= 0 && i < route_w_ && j < route_h_) {
+      const float r = route_[j * route_w_ + i];
+      // Off the route (in a wall's margin, or cut off): straight-line
+      // distance plus the grid's margin, so routed states are preferred.
+      metres = r >= 0.0f ? std::max<double>(r, straight) : straight + config_.grid_margin_m();
+    }
+  }
+  return metres / robot().v_max_mps;
+}
+
+bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v_cmd,
+                              double w_cmd, const std::vector<int>& near, bool escaping,
+                              Node* to) const {
+  const int substeps = config_.substeps();
+  const double h = config_.step_s() / substeps;
+  const double wall_hard = robot().radius_m + config_.wall_margin_m();
+  const size_t num_people = people_.size();
+  double x = from.x, y = from.y, theta = from.theta, v = from.v, w = from.w;
+  double cost = 0.0;
+  double last_wall = costmap.DistanceAt(x, y);
+  // Each near person's gap at the start (at sample k * substeps).
+  std::vector<double>& last_gap = gap_scratch_;
+  const int sample0 = from.k * substeps;
+  const size_t count = near.size();
+  last_gap.resize(count);
+  for (size_t n = 0; n < count; ++n) {
+    const int q = near[n];
+    last_gap[n] = std::hypot(x - predicted_[sample0 * num_people + q].x(),
+                             y - predicted_[sample0 * num_people + q].y()) -
+                  people_[q].radius - robot().radius_m;
+  }
+  for (int s = 1; s <= substeps; ++s) {
+    v = Approach(v, v_cmd, robot().acc_lin_mps2 * h);
+    w = Approach(w, w_cmd, robot().acc_ang_radps2 * h);
+    const double mid = theta + 0.5 * w * h;
+    x += v * h * std::cos(mid);
+    y += v * h * std::sin(mid);
+    theta = WrapAngle(theta + w * h);
+    const double t = (sample0 + s) * h;
+    const double wall = costmap.DistanceAt(x, y);
+    if (wall < wall_hard && wall < last_wall - 1e-9) return false;
+    last_wall = wall;
+    cost += h * (1.0 + (v < 0.0 ? config_.reverse_weight() : 0.0));
+    const double wall_depth = wall_hard + config_.wall_clearance_m() - wall;
+    if (wall_depth > 0.0) {
+      cost += config_.wall_weight() * h * Sq(std::min(1.0, wall_depth / config_.wall_clearance_m()));
+    }
+    const double band = config_.person_clearance_m() + config_.clearance_growth_mps() * t;
+    const Vec2* at = &predicted_[(sample0 + s) * num_people];
+    for (size_t n = 0; n < count; ++n) {
+      const int q = near[n];
+      const double gap =
+          std::hypot(x - at[q].x(), y - at[q].y()) - people_[q].radius - robot().radius_m;
+      if (gap < config_.person_margin_m() && gap < last_gap[n] - 1e-9) {
+        if (!escaping) return false;
+        cost += config_.escape_weight() * h * (1.0 + (config_.person_margin_m() - gap) / 0.1);
+      }
+      last_gap[n] = gap;
+      const double depth = config_.person_margin_m() + band - gap;
+      if (depth > 0.0) {
+        cost += config_.person_weight() * h * Sq(std::min(1.0, depth / band));
+      }
+    }
+    if (std::hypot(x - target_.x(), y - target_.y()) <= config_.target_radius_m()) {
+      to->terminal = true;
+    }
+  }
+  to->x = x;
+  to->y = y;
+  to->theta = theta;
+  to->v = v;
+  to->w = w;
+  to->g = from.g + cost;
+  to->k = from.k + 1;
+  to->v_cmd = static_cast<float>(v_cmd);
+  to->w_cmd = static_cast<float>(w_cmd);
+  return true;
+}
+
+std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPlanInput& input,
+                                           const std::vector<std::pair<double, double>>& commands,
+                                           int steps, bool escaping) {
+  const RobotModel& r = robot();
+  const int substeps = config_.substeps();
+  const double bin = 2.0 * M_PI / config_.heading_bins();
+  auto key = [&](const Node& n) {
+    const int64_t i = static_cast<int64_t>(std::floor(n.x / config_.cell_m())) & 0xFFFFF;
+    const int64_t j = static_cast<int64_t>(std::floor(n.y / config_.cell_m())) & 0xFFFFF;
+    const int64_t b =
+        static_cast<int64_t>(std::lround(WrapAngle(n.theta) / bin)) % config_.heading_bins();
+    const int64_t bb = (b + config_.heading_bins()) % config_.heading_bins();
+    return (static_cast<uint64_t>(n.k) << 52) | (static_cast<uint64_t>(bb) << 40) |
+           (static_cast<uint64_t>(j) << 20) | static_cast<uint64_t>(i);
+  };
+  nodes_.clear();
+  Node root{input.pose.x, input.pose.y, input.pose.theta, input.velocity.v, input.velocity.w,
+            0.0, 0.0, 0, -1, 0.0f, 0.0f, false};
+  root.f = Heuristic(root.x, root.y);
+  nodes_.push_back(root);
+  absl::flat_hash_map<uint64_t, double> best_g;
+  using Entry = std::tuple<double, int64_t, int>;  // f, order, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  int64_t order = 0;
+  open.push({root.f, order++, 0});
+  int best = -1;
+  int expansions = 0;
+  std::vector<int> near;
+  const double reach = r.v_max_mps * config_.step_s();
+  while (!open.empty()) {
+    const auto [f, unused, index] = open.top();
+    open.pop();
+    const Node node = nodes_[index];
+    if (node.terminal) {
+      best = index;
+      break;
+    }
+    if (expansions >= config_.max_expansions()) break;
+    ++expansions;
+    // The people who could come within the band during this step.
+    near.clear();
+    const int sample0 = node.k * substeps;
+    const double band = config_.person_margin_m() + config_.person_clearance_m() +
+                        config_.clearance_growth_mps() * (node.k + 1) * config_.step_s();
+    for (size_t q = 0; q < people_.size(); ++q) {
+      const Vec2& at = predicted_[sample0 * people_.size() + q];
+      const double limit = people_[q].radius + r.radius_m + band + reach +
+                           people_[q].speed * config_.step_s();
+      if (Sq(node.x - at.x()) + Sq(node.y - at.y()) <= Sq(limit)) {
+        near.push_back(static_cast<int>(q));
+      }
+    }
+    for (const auto& [v_cmd, w_cmd] : commands) {
+      Node child{};
+      if (!Simulate(costmap, node, v_cmd, w_cmd, near, escaping, &child)) continue;
+      child.parent = index;
+      if (child.terminal) {
+        child.f = child.g;  // reached the target: the time it took
+      } else {
+        child.terminal = child.k >= steps;
+        child.f = child.g + Heuristic(child.x, child.y);  // plus the way left
+      }
+      const uint64_t k = key(child);
+      auto [it, inserted] = best_g.try_emplace(k, child.g);
+      if (!inserted) {
+        if (it->second <= child.g) continue;
+        it->second = child.g;
+      }
+      nodes_.push_back(child);
+      open.push({child.f, order++, static_cast<int>(nodes_.size()) - 1});
+    }
+  }
+  // Out of budget: the most promising state found.
+  if (best < 0) {
+    double best_f = std::numeric_limits<double>::infinity();
+    for (size_t i = 1; i < nodes_.size(); ++i) {
+      if (nodes_[i].f < best_f) {
+        best_f = nodes_[i].f;
+        best = static_cast<int>(i);
+      }
+    }
+  }
+  return {best, expansions};
+}
+
+LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
+  const Costmap& costmap = *input.costmap;
+  const int steps = static_cast<int>(std::lround(config_.horizon_s() / config_.step_s()));
+  const int substeps = config_.substeps();
+  const double h = config_.step_s() / substeps;
+  const Vec2 robot_at = input.pose.position();
+
+  // The people near enough to matter, where they will be at every sample.
+  const std::vector<DynamicObstacle>& all = *input.obstacles;
+  prediction_.Remember(all);
+  std::vector<int> kept;
+  for (size_t q = 0; q < all.size(); ++q) {
+    if ((all[q].position - robot_at).norm() - all[q].radius <= config_.people_range_m()) {
+      kept.push_back(static_cast<int>(q));
+    }
+  }
+  people_.clear();
+  for (int q : kept) people_.push_back({all[q].radius, all[q].velocity.norm()});
+  const int samples = steps * substeps + 1;
+  predicted_.resize(static_cast<size_t>(samples) * kept.size());
+  for (int s = 0; s < samples; ++s) {
+    for (size_t n = 0; n < kept.size(); ++n) {
+      predicted_[s * kept.size() + n] = prediction_.Predict(all, kept[n], s * h);
+    }
+  }
+
+  target_ = Target(input);
+  BuildRoute(costmap, robot_at, target_);
+
+  // The commands tried from every state.
+  const RobotModel& r = robot();
+  const double bin = 2.0 * M_PI / config_.heading_bins();
+  const int max_turn = static_cast<int>(std::floor(r.w_max_radps * config_.step_s() / bin + 1e-9));
+  std::vector<double> speeds = {r.v_max_mps, 0.5 * r.v_max_mps, 0.0};
+  if (r.v_min_mps < 0.0) speeds.push_back(r.v_min_mps);
+  std::vector<std::pair<double, double>> commands;
+  for (double v : speeds) {
+    for (int d = -max_turn; d <= max_turn; ++d) commands.push_back({v, d * bin / config_.step_s()});
+  }
+
+  // First with the people's margins as hard limits; when every command
+  // breaks one (someone walks into the robot), again with them as costs.
+  int best = -1;
+  int expansions = 0;
+  for (bool escaping : {false, true}) {
+    std::tie(best, expansions) = Search(costmap, input, commands, steps, escaping);
+    if (best > 0) break;
+  }
+  last_expansions_ = expansions;
+  LocalPlanResult result;
+  result.iterations = expansions;
+  if (best <= 0) {  // every command breaks a limit: stop
+    last_reached_ = false;
+    result.termination = PlanTermination::kInfeasible;
+    result.trajectory = {input.pose};
+    return result;
+  }
+  last_reached_ = std::hypot(nodes_[best].x - target_.x(), nodes_[best].y - target_.y()) <=
+                  config_.target_radius_m();
+  std::vector<int> chain;
+  for (int i = best; i > 0; i = nodes_[i].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  result.trajectory.push_back(input.pose);
+  for (int i : chain) result.trajectory.push_back({nodes_[i].x, nodes_[i].y, nodes_[i].theta});
+  const Node& first = nodes_[chain.front()];
+  // The first substep of the first command, as the search simulated it.
+  result.command = ClampToLimits({first.v_cmd, first.w_cmd}, input.velocity, r, h);
+  result.termination =
+      expansions >= config_.max_expansions() ? PlanTermination::kApproximate : PlanTermination::kOk;
+  return result;
+}
+
+AIO_REGISTER_LOCAL_PLANNER(kLattice, "lattice", &LatticePlanner::Create);
+
+}  // namespace aio

@@ -1,0 +1,104 @@
+#pragma once
+// LatticePlanner: the quickest way through the people, searched in space
+// and time (LatticeConfig).
+//
+// Every call searches sequences of commands (v, w), each held step_s, for
+// the horizon_s ahead: A* over states of position, heading and time from
+// the robot's pose and velocity, each command simulated in substeps with
+// the robot's acceleration limits. A state's cost is the time it took plus
+// what it spent close to walls and people; a state that reaches the target
+// (the global path's point target_ahead_m ahead) ends the search with its
+// cost, one at the horizon with its cost plus the time the shortest way
+// round the walls from there to the target takes at full speed (the
+// heuristic, from a Dijkstra field over the map near the robot). People
+// are where PeoplePrediction puts them at each substep, so the way it
+// finds may wait, slow down or step aside for someone who will pass, and
+// pass behind them when they have. Walls and people are hard limits
+// (their margins are never entered, except to get out of one already
+// entered) with a soft band beyond. The command sent is the first of the
+// best sequence; the next call searches again from where the robot is.
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "planning/local/common/people_prediction.h"
+#include "planning/local/lattice/lattice_config.pb.h"
+#include "planning/local/local_planner.h"
+#include "proto/local_planner_config.pb.h"
+
+namespace aio {
+
+class LatticePlanner : public LocalPlanner {
+ public:
+  static absl::StatusOr<std::unique_ptr<LocalPlanner>> Create(
+      const proto::LocalPlannerConfig& config, const RobotModel& robot);
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<LatticePlanner>(*this);
+  }
+  void Reset() override { prediction_.Reset(); }
+
+  // The last call's search: states expanded, and whether its best
+  // sequence reaches the target (false: it ends at the horizon or where
+  // the budget ran out).
+  int last_expansions() const { return last_expansions_; }
+  bool last_reached_target() const { return last_reached_; }
+  const PeoplePrediction& prediction() const { return prediction_; }
+
+ private:
+  struct Node {
+    double x, y, theta, v, w;  // state at the end of the step
+    double g;                  // cost so far (s)
+    double f;                  // g + heuristic
+    int k;                     // steps from now
+    int parent;                // -1: the root
+    float v_cmd, w_cmd;        // the command held to get here
+    bool terminal;             // reached the target, or at the horizon
+  };
+  struct Person {
+    double radius;
+    double speed;
+  };
+
+  LatticePlanner(std::string name, const RobotModel& robot,
+                 const planning::LatticeConfig& config)
+      : LocalPlanner(std::move(name), robot),
+        config_(config),
+        prediction_(config.prediction_s(), config.remember_turns()) {}
+
+  LocalPlanResult DoPlan(const LocalPlanInput& input) override;
+
+  // The global path's point target_ahead_m ahead of the robot, or the goal.
+  Vec2 Target(const LocalPlanInput& input) const;
+  // Fills the route field (metres to the target round the walls).
+  void BuildRoute(const Costmap& costmap, const Vec2& from, const Vec2& target);
+  double Heuristic(double x, double y) const;
+  // Simulates `command` from `from`; false when it breaks a hard limit
+  // (escaping: a person's margin is a cost, escape_weight, not a limit).
+  bool Simulate(const Costmap& costmap, const Node& from, double v_cmd, double w_cmd,
+                const std::vector<int>& near, bool escaping, Node* to) const;
+  // A* over nodes_ from the robot's state; the best node (-1: none, 0: the
+  // root alone) and the states expanded.
+  std::pair<int, int> Search(const Costmap& costmap, const LocalPlanInput& input,
+                             const std::vector<std::pair<double, double>>& commands,
+                             int steps, bool escaping);
+
+  planning::LatticeConfig config_;
+  PeoplePrediction prediction_;
+
+  // Scratch of one call (kept to reuse the memory).
+  Vec2 target_ = Vec2::Zero();
+  std::vector<Person> people_;
+  std::vector<Vec2> predicted_;  // [sample * people + q]: where q is then
+  double route_x0_ = 0.0, route_y0_ = 0.0;
+  int route_w_ = 0, route_h_ = 0;
+  std::vector<float> route_;     // metres to the target; < 0: unreachable
+  std::vector<Node> nodes_;
+  mutable std::vector<double> gap_scratch_;  // Simulate's, per near person
+  int last_expansions_ = 0;
+  bool last_reached_ = false;
+};
+
+}  // namespace aio

@@ -1,0 +1,134 @@
+// LatticePlanner (planners { lattice {} }): reaches its goal, keeps clear
+// of people who walk across or up behind it by timing its way round where
+// they will be, passes a door twice its width, and is deterministic.
+
+#include "planning/local/lattice/lattice_planner.h"
+
+#include <cmath>
+#include <memory>
+
+#include "gtest/gtest.h"
+#include "planning/local/local_planner_registry.h"
+#include "planning/local/test_support/planner_scene.h"
+
+namespace aio {
+namespace {
+
+using test_support::PlannerScene;
+
+std::unique_ptr<LocalPlanner> MakeLattice(
+    const planning::LatticeConfig& lattice = planning::LatticeConfig()) {
+  proto::LocalPlannerConfig config;
+  *config.mutable_lattice() = lattice;
+  auto planner = CreateLocalPlanner(config, RobotModel());
+  EXPECT_TRUE(planner.ok()) << planner.status();
+  return planner.ok() ? *std::move(planner) : nullptr;
+}
+
+struct Drive {
+  double goal_distance_m = 0.0;
+  double min_wall_m = 1e9;  // robot centre to the map's walls
+  int steps = 0;
+};
+
+// Closed loop at 10 Hz until within 0.3 m of the goal or max_steps.
+Drive DriveToGoal(LocalPlanner* planner, PlannerScene* scene, int max_steps) {
+  Drive d;
+  for (; d.steps < max_steps; ++d.steps) {
+    if (Distance(scene->pose, scene->goal) < 0.3) break;
+    absl::StatusOr<LocalPlanResult> r = planner->Plan(scene->Input());
+    EXPECT_TRUE(r.ok()) << r.status();
+    if (!r.ok()) break;
+    scene->Step(r->command, 0.1);
+    d.min_wall_m = std::min(d.min_wall_m, scene->costmap->DistanceAt(scene->pose.x, scene->pose.y));
+  }
+  d.goal_distance_m = Distance(scene->pose, scene->goal);
+  return d;
+}
+
+TEST(LatticePlannerTest, DrivesToItsGoalAtFullSpeed) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
+  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice();
+  const Drive d = DriveToGoal(lattice.get(), &*scene, 400);
+  EXPECT_LT(d.goal_distance_m, 0.3);
+  // 7.7 m at 0.3 m/s is 26 s: the way is straight, at full speed.
+  EXPECT_LT(d.steps, 280);
+}
+
+// A 0.9 m door (1.5x the robot's 0.6 m) in a wall across the way, off the
+// straight line: the robot goes round to it and through, never nearer a
+// wall than its radius.
+TEST(LatticePlannerTest, PassesADoorOneAndAHalfTimesItsWidth) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(120, 80, 0.1, true);
+  test_support::AddBox(5.9, 0.0, 6.1, 5.05, &grid);
+  test_support::AddBox(5.9, 5.95, 6.1, 8.0, &grid);
+  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {2.0, 3.0, 0.0}, {10.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  // The global path as a planner would give it: through the door.
+  scene->path = test_support::StraightPath({2.0, 3.0, 0.0}, {6.0, 5.5, 0.0}, 0.1);
+  const Path2 out = test_support::StraightPath({6.0, 5.5, 0.0}, {10.0, 3.0, 0.0}, 0.1);
+  scene->path.insert(scene->path.end(), out.begin() + 1, out.end());
+  scene->UpdateSubgoal();
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice();
+  const Drive d = DriveToGoal(lattice.get(), &*scene, 600);
+  EXPECT_LT(d.goal_distance_m, 0.3);
+  EXPECT_GE(d.min_wall_m, RobotModel().radius_m);
+}
+
+// Someone walking across the way at 1 m/s (test_support: they meet it at
+// full speed after 5 s): the robot lets them by and goes on.
+TEST(LatticePlannerTest, LetsAPersonCrossingTheWayPass) {
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice();
+  absl::StatusOr<test_support::OvertakingRun> run =
+      test_support::CrossedByPedestrian(lattice.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_GT(run->min_clearance_m, 0.2);
+  EXPECT_LT(run->goal_distance_m, 0.3);
+}
+
+// Someone coming up behind at 1 m/s on the robot's own line: it steps off
+// the line before they reach it.
+TEST(LatticePlannerTest, StepsAsideForAPersonFromBehind) {
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice();
+  absl::StatusOr<test_support::OvertakingRun> run =
+      test_support::OvertakenByPedestrian(lattice.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  // Beyond the episode's collision range (0.055 m from the footprint).
+  EXPECT_GT(run->min_clearance_m, 0.06);
+  EXPECT_LT(run->goal_distance_m, 0.3);
+}
+
+TEST(LatticePlannerTest, SameInputSameCommandAndCopiesAgree) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
+  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  DynamicObstacle person;
+  person.position = Vec2(4.0, 1.0);
+  person.velocity = Vec2(0.0, 0.6);
+  scene->obstacles = {person};
+  std::unique_ptr<LocalPlanner> a = MakeLattice();
+  std::unique_ptr<LocalPlanner> b = a->Clone();
+  absl::StatusOr<LocalPlanResult> ra = a->Plan(scene->Input());
+  absl::StatusOr<LocalPlanResult> rb = b->Plan(scene->Input());
+  ASSERT_TRUE(ra.ok() && rb.ok());
+  EXPECT_EQ(ra->command.v, rb->command.v);
+  EXPECT_EQ(ra->command.w, rb->command.w);
+  EXPECT_GT(ra->trajectory.size(), 2u);
+  EXPECT_GT(ra->iterations, 0);
+}
+
+TEST(LatticePlannerTest, BadFieldIsNamed) {
+  planning::LatticeConfig bad;
+  bad.set_step_s(0.0);
+  proto::LocalPlannerConfig config;
+  *config.mutable_lattice() = bad;
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> planner = CreateLocalPlanner(config, RobotModel());
+  ASSERT_FALSE(planner.ok());
+  EXPECT_NE(planner.status().message().find("lattice.step_s = 0"), std::string::npos)
+      << planner.status();
+}
+
+}  // namespace
+}  // namespace aio
