@@ -86,7 +86,10 @@ cc_library(
         "//planning/local:__subpackages__",
         "//planning/navigation:__subpackages__",
     ],
-    deps = ["//core:geometry"],
+    deps = [
+        "//core:geometry",
+        "//perception:costmap",
+    ],
 )
 
 cc_test(
@@ -94,6 +97,7 @@ cc_test(
     srcs = ["test/people_prediction_test.cc"],
     deps = [
         ":people_prediction",
+        "//perception:costmap",
         "//third_party:gtest_main",
     ],
 )

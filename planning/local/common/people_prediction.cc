@@ -17,6 +17,20 @@ constexpr double kOnLineM = 0.5;
 constexpr double kSameTurnM = 0.5;
 // At most this many turns are followed in one prediction.
 constexpr int kMaxBounces = 6;
+// People keep this far beyond their radius from walls (the social force's
+// obstacle term), and the wall is looked for in steps of kWallStepM.
+constexpr double kWallKeepM = 0.1;
+constexpr double kWallStepM = 0.1;
+
+void AddTurn(const Vec2& at, std::vector<Vec2>* turns) {
+  for (Vec2& t : *turns) {
+    if ((t - at).norm() < kSameTurnM) {
+      t = 0.5 * (t + at);
+      return;
+    }
+  }
+  turns->push_back(at);
+}
 
 }  // namespace
 
@@ -29,28 +43,39 @@ void PeoplePrediction::Remember(const std::vector<DynamicObstacle>& people) {
   if (!remember_turns_) return;
   if (memory_.size() < people.size()) memory_.resize(people.size());
   for (size_t q = 0; q < people.size(); ++q) {
+    Memory& m = memory_[q];
     const double speed = people[q].velocity.norm();
+    if (!m.seen) {
+      m.seen = true;
+      m.first = people[q].position;
+      m.stood_first = speed < kWalkingMps;
+    }
     if (speed < kWalkingMps) continue;
     const Vec2 heading = people[q].velocity / speed;
-    Memory& m = memory_[q];
+    if (m.stood_first) {  // walked off from where they stood
+      AddTurn(m.first, &m.turns);
+      m.stood_first = false;
+    }
     if (m.heading.squaredNorm() > 0.0 && heading.dot(m.heading) < kTurnCos) {
-      const Vec2& at = people[q].position;
-      bool known = false;
-      for (Vec2& t : m.turns) {
-        if ((t - at).norm() < kSameTurnM) {
-          t = 0.5 * (t + at);
-          known = true;
-        }
-      }
-      if (!known) m.turns.push_back(at);
+      AddTurn(people[q].position, &m.turns);
     }
     m.heading = heading;
     m.speed = speed;
   }
 }
 
-Vec2 PeoplePrediction::Predict(const std::vector<DynamicObstacle>& people, size_t index,
-                               double t) const {
+double PeoplePrediction::WallAhead(const Vec2& from, const Vec2& heading, double radius,
+                                   double max_m) const {
+  if (map_ == nullptr) return std::numeric_limits<double>::infinity();
+  for (double s = kWallStepM; s <= max_m; s += kWallStepM) {
+    const Vec2 p = from + s * heading;
+    if (map_->DistanceAt(p.x(), p.y()) < radius + kWallKeepM) return s - kWallStepM;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObstacle>& people,
+                                                  size_t index) const {
   const DynamicObstacle& p = people[index];
   double speed = p.velocity.norm();
   const std::vector<Vec2>& seen = turns(index);
@@ -69,12 +94,15 @@ Vec2 PeoplePrediction::Predict(const std::vector<DynamicObstacle>& people, size_
       min_along = kSameTurnM;
     }
   }
-  if (seen.empty() || speed < kWalkingMps) {
-    return p.position + std::min(t, hold_s_) * p.velocity;
+  Track track = {{0.0, p.position}};
+  if (speed < kWalkingMps) {  // standing or slow: velocity held for hold_s
+    track.push_back({hold_s_, p.position + hold_s_ * p.velocity});
+    return track;
   }
-  // Walk on, turning back at the turning points met on the line.
+  // Walk on, turning back at the turning points met on the line and at
+  // walls met within hold_s.
   Vec2 at = p.position;
-  double left = t;
+  double time = 0.0;
   for (int bounce = 0; bounce < kMaxBounces; ++bounce) {
     double next = std::numeric_limits<double>::infinity();
     for (const Vec2& turn : seen) {
@@ -83,16 +111,29 @@ Vec2 PeoplePrediction::Predict(const std::vector<DynamicObstacle>& people, size_
       const double lateral = std::abs(d.x() * heading.y() - d.y() * heading.x());
       if (along > min_along && lateral < kOnLineM) next = std::min(next, along);
     }
-    if (!std::isfinite(next)) {
-      return at + std::min(left, hold_s_) * speed * heading;  // as unseen
+    next = std::min(next, WallAhead(at, heading, p.radius, hold_s_ * speed));
+    if (!std::isfinite(next)) {  // nothing ahead: on for hold_s, then stand
+      track.push_back({time + hold_s_, at + hold_s_ * speed * heading});
+      return track;
     }
-    if (next / speed >= left) return at + left * speed * heading;
     at += next * heading;
-    left -= next / speed;
+    time += next / speed;
+    track.push_back({time, at});
     heading = -heading;
     min_along = 1e-6;
   }
-  return at;
+  return track;
+}
+
+Vec2 PeoplePrediction::At(const Track& track, double t) {
+  for (size_t i = 1; i < track.size(); ++i) {
+    if (t < track[i].first) {
+      const double span = track[i].first - track[i - 1].first;
+      const double f = span > 0.0 ? (t - track[i - 1].first) / span : 1.0;
+      return track[i - 1].second + f * (track[i].second - track[i - 1].second);
+    }
+  }
+  return track.back().second;
 }
 
 }  // namespace aio

@@ -333,9 +333,11 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   for (int q : kept) people_.push_back({all[q].radius, all[q].velocity.norm()});
   const int samples = steps * substeps + 1;
   predicted_.resize(static_cast<size_t>(samples) * kept.size());
-  for (int s = 0; s < samples; ++s) {
-    for (size_t n = 0; n < kept.size(); ++n) {
-      predicted_[s * kept.size() + n] = prediction_.Predict(all, kept[n], s * h);
+  prediction_.SetMap(&costmap);
+  for (size_t n = 0; n < kept.size(); ++n) {
+    const PeoplePrediction::Track track = prediction_.Predict(all, kept[n]);
+    for (int s = 0; s < samples; ++s) {
+      predicted_[s * kept.size() + n] = PeoplePrediction::At(track, s * h);
     }
   }
 

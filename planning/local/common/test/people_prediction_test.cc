@@ -65,6 +65,41 @@ TEST(PeoplePredictionTest, SlowedDownAtATurnWalksBackTheWayTheyCame) {
   EXPECT_NEAR(prediction.Predict(people, 0, 4.0).x(), 7.4, 1e-9);
 }
 
+// Someone who stood when first seen and then walked off started from a
+// turning point; with the map, a wall met within hold_s is one too.
+TEST(PeoplePredictionTest, TurnsWhereTheyStartedAndAtWalls) {
+  PeoplePrediction prediction(6.0, /*remember_turns=*/true);
+  prediction.Remember({Walker(9.0, 4.0, 0.0)});
+  prediction.Remember({Walker(8.9, 4.0, -0.5)});
+  ASSERT_EQ(prediction.turns(0).size(), 1u);
+  EXPECT_NEAR(prediction.turns(0)[0].x(), 9.0, 1e-9);
+  // Back at x = 7 walking to 9: turns there 4 s on, then walks back.
+  std::vector<DynamicObstacle> people = {Walker(7.0, 4.0, 0.5)};
+  EXPECT_NEAR(prediction.Predict(people, 0, 6.0).x(), 8.0, 1e-9);
+
+  // A 10 m room (0.1 m cells, walls on the border): someone walking at
+  // 0.5 m/s towards the wall at x = 10 from x = 8 turns short of it.
+  OccupancyGrid grid;
+  grid.width = 100;
+  grid.height = 80;
+  grid.resolution_m = 0.1;
+  grid.occupied.assign(grid.width * grid.height, 0);
+  for (int j = 0; j < grid.height; ++j) grid.occupied[grid.Index(grid.width - 1, j)] = 1;
+  absl::StatusOr<Costmap> map = Costmap::Create(grid, perception::PerceptionConfig());
+  ASSERT_TRUE(map.ok()) << map.status();
+  PeoplePrediction walls(6.0, /*remember_turns=*/false);
+  walls.SetMap(&*map);
+  people = {Walker(8.0, 4.0, 0.5)};
+  const PeoplePrediction::Track track = walls.Predict(people, 0);
+  ASSERT_GE(track.size(), 3u);
+  EXPECT_GT(track[1].second.x(), 9.0);  // near the wall (radius 0.3 + 0.1 off it)
+  EXPECT_LT(track[1].second.x(), 9.6);
+  EXPECT_LT(walls.Predict(people, 0, 8.0).x(), track[1].second.x() - 1.0);  // on the way back
+  // Walking away from it: on for hold_s, then standing.
+  people = {Walker(8.0, 4.0, -0.5)};
+  EXPECT_NEAR(walls.Predict(people, 0, 10.0).x(), 5.0, 1e-9);
+}
+
 TEST(PeoplePredictionTest, WithoutMemoryVelocityIsHeld) {
   PeoplePrediction prediction(3.0, /*remember_turns=*/false);
   prediction.Remember({Walker(8.9, 4.0, 0.5)});
