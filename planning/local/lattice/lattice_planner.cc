@@ -51,6 +51,8 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.clearance_growth_mps() >= 0.0, "clearance_growth_mps",
                        c.clearance_growth_mps(), ">= 0"),
+      CheckConfigField(kName, c.margin_growth_mps() >= 0.0, "margin_growth_mps",
+                       c.margin_growth_mps(), ">= 0"),
       CheckConfigField(kName, c.wall_margin_m() >= 0.0, "wall_margin_m", c.wall_margin_m(),
                        ">= 0"),
       CheckConfigField(kName, c.wall_clearance_m() > 0.0, "wall_clearance_m",
@@ -65,6 +67,9 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
       CheckConfigField(kName, c.substeps() >= 1, "substeps", c.substeps(), ">= 1"),
       CheckConfigField(kName, c.escape_weight() >= 0.0, "escape_weight", c.escape_weight(),
                        ">= 0"),
+      CheckConfigField(kName, c.turn_rates() >= 1, "turn_rates", c.turn_rates(), ">= 1"),
+      CheckConfigField(kName, c.heuristic_weight() >= 1.0, "heuristic_weight",
+                       c.heuristic_weight(), ">= 1"),
       CheckConfigField(kName, c.reverse_weight() >= 0.0, "reverse_weight", c.reverse_weight(),
                        ">= 0"),
   };
@@ -197,17 +202,20 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
       cost += config_.wall_weight() * h * Sq(std::min(1.0, wall_depth / config_.wall_clearance_m()));
     }
     const double band = config_.person_clearance_m() + config_.clearance_growth_mps() * t;
+    const double margin =
+        config_.person_margin_m() +
+        std::min(config_.margin_growth_mps() * t, config_.person_clearance_m());
     const Vec2* at = &predicted_[(sample0 + s) * num_people];
     for (size_t n = 0; n < count; ++n) {
       const int q = near[n];
       const double gap =
           std::hypot(x - at[q].x(), y - at[q].y()) - people_[q].radius - robot().radius_m;
-      if (gap < config_.person_margin_m() && gap < last_gap[n] - 1e-9) {
+      if (gap < margin && gap < last_gap[n] - 1e-9) {
         if (!escaping) return false;
-        cost += config_.escape_weight() * h * (1.0 + (config_.person_margin_m() - gap) / 0.1);
+        cost += config_.escape_weight() * h * (1.0 + (margin - gap) / 0.1);
       }
       last_gap[n] = gap;
-      const double depth = config_.person_margin_m() + band - gap;
+      const double depth = margin + band - gap;
       if (depth > 0.0) {
         cost += config_.person_weight() * h * Sq(std::min(1.0, depth / band));
       }
@@ -246,7 +254,7 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
   nodes_.clear();
   Node root{input.pose.x, input.pose.y, input.pose.theta, input.velocity.v, input.velocity.w,
             0.0, 0.0, 0, -1, 0.0f, 0.0f, false};
-  root.f = Heuristic(root.x, root.y);
+  root.f = config_.heuristic_weight() * Heuristic(root.x, root.y);
   nodes_.push_back(root);
   absl::flat_hash_map<uint64_t, double> best_g;
   using Entry = std::tuple<double, int64_t, int>;  // f, order, node
@@ -270,8 +278,10 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
     // The people who could come within the band during this step.
     near.clear();
     const int sample0 = node.k * substeps;
-    const double band = config_.person_margin_m() + config_.person_clearance_m() +
-                        config_.clearance_growth_mps() * (node.k + 1) * config_.step_s();
+    const double t_end = (node.k + 1) * config_.step_s();
+    const double band = config_.person_margin_m() +
+                        std::min(config_.margin_growth_mps() * t_end, config_.person_clearance_m()) +
+                        config_.person_clearance_m() + config_.clearance_growth_mps() * t_end;
     for (size_t q = 0; q < people_.size(); ++q) {
       const Vec2& at = predicted_[sample0 * people_.size() + q];
       const double limit = people_[q].radius + r.radius_m + band + reach +
@@ -288,7 +298,7 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
         child.f = child.g;  // reached the target: the time it took
       } else {
         child.terminal = child.k >= steps;
-        child.f = child.g + Heuristic(child.x, child.y);  // plus the way left
+        child.f = child.g + config_.heuristic_weight() * Heuristic(child.x, child.y);  // + way left
       }
       const uint64_t k = key(child);
       auto [it, inserted] = best_g.try_emplace(k, child.g);
@@ -346,13 +356,12 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
 
   // The commands tried from every state.
   const RobotModel& r = robot();
-  const double bin = 2.0 * M_PI / config_.heading_bins();
-  const int max_turn = static_cast<int>(std::floor(r.w_max_radps * config_.step_s() / bin + 1e-9));
   std::vector<double> speeds = {r.v_max_mps, 0.5 * r.v_max_mps, 0.0};
   if (r.v_min_mps < 0.0) speeds.push_back(r.v_min_mps);
   std::vector<std::pair<double, double>> commands;
+  const int n = config_.turn_rates();
   for (double v : speeds) {
-    for (int d = -max_turn; d <= max_turn; ++d) commands.push_back({v, d * bin / config_.step_s()});
+    for (int d = -n; d <= n; ++d) commands.push_back({v, r.w_max_radps * d / n});
   }
 
   // First with the people's margins as hard limits; when every command
