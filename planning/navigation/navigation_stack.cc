@@ -194,7 +194,7 @@ const NavigationFrame& NavigationStack::Update(
          &f.waiting_at_door);
   }
   if (space_time_ && !f.giving_way && !f.waiting_at_door) {
-    lead(space_time_->Update(f.localized_pose, scheduler_.path(), obstacles_), &f.space_time);
+    lead(space_time_->Update(time_s, f.localized_pose, scheduler_.path(), obstacles_), &f.space_time);
   }
   return f;
 }

@@ -167,10 +167,10 @@ std::vector<Vec2> SpaceTime::Search(const Vec2& from, const Vec2& target,
   return way;
 }
 
-const Path2* SpaceTime::Update(const Pose2& robot, const Path2& path,
+const Path2* SpaceTime::Update(double time_s, const Pose2& robot, const Path2& path,
                                const std::vector<DynamicObstacle>& people) {
   leading_ = false;
-  prediction_.Remember(people);
+  prediction_.Remember(people, time_s);
   if (path.size() < 2) return nullptr;
   const Vec2 r = robot.position();
   const Vec2 goal = path.back().position();

@@ -46,10 +46,10 @@ class SpaceTime {
   // New episode.
   void Reset();
 
-  // One update: `path` is the global path (robot to goal, may be empty).
+  // One update at simulation time `time_s`: `path` is the global path (robot to goal, may be empty).
   // Returns the first lead_s of the planned way while it leads, null
   // otherwise. The pointer stays valid until the next Update() or Reset().
-  const Path2* Update(const Pose2& robot, const Path2& path,
+  const Path2* Update(double time_s, const Pose2& robot, const Path2& path,
                       const std::vector<DynamicObstacle>& people);
 
   bool leading() const { return leading_; }

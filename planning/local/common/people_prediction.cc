@@ -21,6 +21,13 @@ constexpr int kMaxBounces = 6;
 // obstacle term), and the wall is looked for in steps of kWallStepM.
 constexpr double kWallKeepM = 0.1;
 constexpr double kWallStepM = 0.1;
+// Replaying: the past moment is at least this old, this near the person's
+// place, its heading this close to theirs (cosine); samples closer in
+// time than kHistoryStepS are not kept.
+constexpr double kMinReplayS = 3.0;
+constexpr double kReplayNearM = 0.3;
+constexpr double kReplayCos = 0.7;
+constexpr double kHistoryStepS = 0.1 - 1e-6;
 
 void AddTurn(const Vec2& at, std::vector<Vec2>* turns) {
   for (Vec2& t : *turns) {
@@ -39,11 +46,17 @@ const std::vector<Vec2>& PeoplePrediction::turns(size_t index) const {
   return index < memory_.size() ? memory_[index].turns : kNone;
 }
 
-void PeoplePrediction::Remember(const std::vector<DynamicObstacle>& people) {
-  if (!remember_turns_) return;
+void PeoplePrediction::Remember(const std::vector<DynamicObstacle>& people, double time_s) {
+  now_s_ = time_s;
+  if (!remember_turns_ && !replay_history_) return;
   if (memory_.size() < people.size()) memory_.resize(people.size());
   for (size_t q = 0; q < people.size(); ++q) {
     Memory& m = memory_[q];
+    if (replay_history_ && (m.times.empty() || time_s - m.times.back() >= kHistoryStepS)) {
+      m.times.push_back(time_s);
+      m.places.push_back(people[q].position);
+    }
+    if (!remember_turns_) continue;
     const double speed = people[q].velocity.norm();
     if (!m.seen) {
       m.seen = true;
@@ -94,6 +107,13 @@ PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObsta
       min_along = kSameTurnM;
     }
   }
+  if (replay_history_ && index < memory_.size()) {
+    const Memory& m = memory_[index];
+    Vec2 walk = heading;
+    if (speed < kWalkingMps && m.heading.squaredNorm() > 0.0) walk = m.heading;
+    Track replayed = Replay(p, m, std::max(speed, m.speed), walk);
+    if (!replayed.empty()) return replayed;
+  }
   Track track = {{0.0, p.position}};
   if (speed < kWalkingMps) {  // standing or slow: velocity held for hold_s
     track.push_back({hold_s_, p.position + hold_s_ * p.velocity});
@@ -121,6 +141,57 @@ PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObsta
     track.push_back({time, at});
     heading = -heading;
     min_along = 1e-6;
+  }
+  return track;
+}
+
+PeoplePrediction::Track PeoplePrediction::Replay(const DynamicObstacle& person,
+                                                 const Memory& m, double speed,
+                                                 const Vec2& heading) const {
+  const int n = static_cast<int>(m.places.size());
+  if (n < 3 || speed < kWalkingMps || heading.squaredNorm() == 0.0) return {};
+  // The most recent pass here walking the same way (forward) or the other
+  // way (backward), each at its sample nearest the person; forward
+  // preferred.
+  int forward = -1, backward = -1;
+  double forward_d = 0.0, backward_d = 0.0;
+  bool in_forward = false, in_backward = false;  // inside the latest pass
+  for (int i = n - 2; i >= 1; --i) {
+    bool fits_forward = false, fits_backward = false;
+    const double d = (m.places[i] - person.position).norm();
+    if (now_s_ - m.times[i] >= kMinReplayS && d <= kReplayNearM) {
+      const Vec2 step = m.places[i + 1] - m.places[i - 1];
+      const double len = step.norm();
+      if (len >= kWalkingMps * (m.times[i + 1] - m.times[i - 1])) {  // walking then
+        const double cos = step.dot(heading) / len;
+        fits_forward = cos > kReplayCos;
+        fits_backward = cos < -kReplayCos;
+      }
+    }
+    if (fits_forward && (forward < 0 || in_forward) && (forward < 0 || d < forward_d)) {
+      forward = i;
+      forward_d = d;
+    }
+    if (fits_backward && (backward < 0 || in_backward) && (backward < 0 || d < backward_d)) {
+      backward = i;
+      backward_d = d;
+    }
+    in_forward = fits_forward && forward >= 0 && (in_forward || forward == i);
+    in_backward = fits_backward && backward >= 0 && (in_backward || backward == i);
+    if (forward >= 0 && !in_forward) break;  // the latest forward pass is over
+  }
+  Track track = {{0.0, person.position}};
+  const Vec2 offset = person.position - m.places[forward >= 0 ? forward : std::max(backward, 0)];
+  if (forward >= 0) {
+    for (int j = forward + 1; j < n; ++j) {
+      track.push_back({m.times[j] - m.times[forward], m.places[j] + offset});
+    }
+  } else if (backward >= 0) {
+    for (int j = backward - 1; j >= 0; --j) {
+      track.push_back({m.times[backward] - m.times[j], m.places[j] + offset});
+    }
+  } else {
+    return {};
   }
   return track;
 }

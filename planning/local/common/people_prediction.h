@@ -13,6 +13,14 @@
 // Given the map (SetMap), a person whose line meets a wall within hold_s
 // is predicted to turn back there, clear of it.
 //
+// Before all that comes what they did before (replay_history): someone
+// walking the same way through the same place as at least
+// kMinReplayS ago (within 0.3 m, heading within 45 degrees) is predicted
+// to walk on as they did then, at the pace they did; someone walking back
+// the way they came through a place is predicted to retrace their walk
+// there backwards. People who pace a line, or walk a loop, repeat
+// themselves; the prediction above is for the first time round.
+//
 // People are identified by their place in the obstacle list (the episode's
 // order); Remember() is called once per update with the current list.
 
@@ -31,8 +39,8 @@ class PeoplePrediction {
   // linear walk, the first at time 0; they stand at the last.
   using Track = std::vector<std::pair<double, Vec2>>;
 
-  PeoplePrediction(double hold_s, bool remember_turns)
-      : hold_s_(hold_s), remember_turns_(remember_turns) {}
+  PeoplePrediction(double hold_s, bool remember_turns, bool replay_history = false)
+      : hold_s_(hold_s), remember_turns_(remember_turns), replay_history_(replay_history) {}
 
   // The map whose walls people turn back at (borrowed; null: no walls).
   void SetMap(const Costmap* map) { map_ = map; }
@@ -40,8 +48,9 @@ class PeoplePrediction {
   // New episode: forgets every turn seen.
   void Reset() { memory_.clear(); }
 
-  // Watches the people for turning back (no-op unless remember_turns).
-  void Remember(const std::vector<DynamicObstacle>& people);
+  // Watches the people for turning back (remember_turns) and keeps their
+  // walks (replay_history); `time_s` is the simulation time, increasing.
+  void Remember(const std::vector<DynamicObstacle>& people, double time_s);
 
   // Person `index` of `people`'s predicted walk.
   Track Predict(const std::vector<DynamicObstacle>& people, size_t index) const;
@@ -63,13 +72,20 @@ class PeoplePrediction {
     Vec2 heading = Vec2::Zero();  // last walking direction (unit), zero before
     double speed = 0.0;           // last walking speed
     std::vector<Vec2> turns;
+    std::vector<double> times;    // replay_history: when they were seen ...
+    std::vector<Vec2> places;     // ... where
   };
+  // The walk replayed from memory (empty: nothing to replay).
+  Track Replay(const DynamicObstacle& person, const Memory& memory, double speed,
+               const Vec2& heading) const;
   // How far a person of `radius` walks from `from` along `heading` before
   // coming near a wall; infinite without a map or beyond `max_m`.
   double WallAhead(const Vec2& from, const Vec2& heading, double radius, double max_m) const;
 
   double hold_s_;
   bool remember_turns_;
+  bool replay_history_;
+  double now_s_ = 0.0;
   const Costmap* map_ = nullptr;
   std::vector<Memory> memory_;
 };

@@ -332,7 +332,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
 
   // The people near enough to matter, where they will be at every sample.
   const std::vector<DynamicObstacle>& all = *input.obstacles;
-  prediction_.Remember(all);
+  prediction_.Remember(all, input.time_s);
   std::vector<int> kept;
   for (size_t q = 0; q < all.size(); ++q) {
     if ((all[q].position - robot_at).norm() - all[q].radius <= config_.people_range_m()) {

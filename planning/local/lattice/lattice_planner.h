@@ -66,7 +66,7 @@ class LatticePlanner : public LocalPlanner {
                  const planning::LatticeConfig& config)
       : LocalPlanner(std::move(name), robot),
         config_(config),
-        prediction_(config.prediction_s(), config.remember_turns()) {}
+        prediction_(config.prediction_s(), config.remember_turns(), config.replay_history()) {}
 
   LocalPlanResult DoPlan(const LocalPlanInput& input) override;
 

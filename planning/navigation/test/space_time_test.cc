@@ -90,9 +90,9 @@ TEST_F(SpaceTimeTest, LeadsOnlyWithPeopleNear) {
   Path2 path;
   for (double x = 2.0; x <= 10.0 + 1e-9; x += 0.1) path.push_back({x, 4.0, 0.0});
   const Pose2 robot{2.0, 4.0, 0.0};
-  EXPECT_EQ(space_time_->Update(robot, path, {}), nullptr);
-  EXPECT_EQ(space_time_->Update(robot, path, {Person(9.0, 7.0, 0.0)}), nullptr);  // far
-  const Path2* way = space_time_->Update(robot, path, {Person(4.0, 2.5, 0.0, 0.4)});
+  EXPECT_EQ(space_time_->Update(0.0, robot, path, {}), nullptr);
+  EXPECT_EQ(space_time_->Update(0.0, robot, path, {Person(9.0, 7.0, 0.0)}), nullptr);  // far
+  const Path2* way = space_time_->Update(0.0, robot, path, {Person(4.0, 2.5, 0.0, 0.4)});
   ASSERT_NE(way, nullptr);
   EXPECT_TRUE(space_time_->leading());
   EXPECT_EQ(space_time_->num_led(), 1);
@@ -101,14 +101,14 @@ TEST_F(SpaceTimeTest, LeadsOnlyWithPeopleNear) {
   EXPECT_LE((way->back().position() - robot.position()).norm(),
             config_.lead_s() * config_.speed_mps() * std::sqrt(2.0) + 0.1);
   // Near the goal it leaves the local planner alone.
-  EXPECT_EQ(space_time_->Update({9.5, 4.0, 0.0}, path, {Person(9.0, 3.0, 0.0)}), nullptr);
+  EXPECT_EQ(space_time_->Update(0.0, {9.5, 4.0, 0.0}, path, {Person(9.0, 3.0, 0.0)}), nullptr);
 }
 
 TEST_F(SpaceTimeTest, RemembersTurnsUntilReset) {
   Make(0.0);
   const Path2 path = {{1.0, 4.0, 0.0}, {9.0, 4.0, 0.0}};
-  space_time_->Update({1.0, 4.0, 0.0}, path, {Person(8.9, 4.0, 0.5)});
-  space_time_->Update({1.0, 4.0, 0.0}, path, {Person(9.0, 4.0, -0.5)});
+  space_time_->Update(0.0, {1.0, 4.0, 0.0}, path, {Person(8.9, 4.0, 0.5)});
+  space_time_->Update(0.1, {1.0, 4.0, 0.0}, path, {Person(9.0, 4.0, -0.5)});
   ASSERT_EQ(space_time_->prediction().turns(0).size(), 1u);
   space_time_->Reset();
   EXPECT_TRUE(space_time_->prediction().turns(0).empty());

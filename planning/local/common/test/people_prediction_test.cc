@@ -4,6 +4,7 @@
 
 #include "planning/local/common/people_prediction.h"
 
+#include <cmath>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -26,8 +27,8 @@ TEST(PeoplePredictionTest, PacingPersonTurnsWhereTheyTurnedBefore) {
   EXPECT_NEAR(prediction.Predict(people, 0, 2.0).x(), 8.0, 1e-9);
   EXPECT_NEAR(prediction.Predict(people, 0, 100.0).x(), 7.0 + 0.5 * kHold, 1e-9);
   // Seen walking to x = 9 and back.
-  prediction.Remember({Walker(8.9, 4.0, 0.5)});
-  prediction.Remember({Walker(9.0, 4.0, -0.5)});
+  prediction.Remember({Walker(8.9, 4.0, 0.5)}, 0.1);
+  prediction.Remember({Walker(9.0, 4.0, -0.5)}, 0.2);
   ASSERT_EQ(prediction.turns(0).size(), 1u);
   EXPECT_NEAR(prediction.turns(0)[0].x(), 9.0, 1e-9);
   people = {Walker(7.0, 4.0, 0.5)};
@@ -48,16 +49,17 @@ TEST(PeoplePredictionTest, PacingPersonTurnsWhereTheyTurnedBefore) {
 TEST(PeoplePredictionTest, SlowedDownAtATurnWalksBackTheWayTheyCame) {
   PeoplePrediction prediction(6.0, /*remember_turns=*/true);
   // Pacing between x = 5 and x = 9, now walking up to 9 again.
+  double time = 0.0;
   for (const DynamicObstacle& seen : {Walker(8.9, 4.0, 0.5), Walker(9.0, 4.0, -0.5),
                                       Walker(5.0, 4.0, -0.5), Walker(5.0, 4.0, 0.5),
                                       Walker(8.8, 4.0, 0.5)}) {
-    prediction.Remember({seen});
+    prediction.Remember({seen}, time += 0.1);
   }
   ASSERT_EQ(prediction.turns(0).size(), 2u);
   // Slowed down at 9 (0.1 m/s, below walking): back towards 5 at 0.5 m/s,
   // and at 5 back again.
   std::vector<DynamicObstacle> people = {Walker(9.0, 4.0, 0.1)};
-  prediction.Remember(people);
+  prediction.Remember(people, 1.0);
   EXPECT_NEAR(prediction.Predict(people, 0, 4.0).x(), 7.0, 1e-9);
   EXPECT_NEAR(prediction.Predict(people, 0, 10.0).x(), 6.0, 1e-9);
   // Slow anywhere else: velocity held.
@@ -69,8 +71,8 @@ TEST(PeoplePredictionTest, SlowedDownAtATurnWalksBackTheWayTheyCame) {
 // turning point; with the map, a wall met within hold_s is one too.
 TEST(PeoplePredictionTest, TurnsWhereTheyStartedAndAtWalls) {
   PeoplePrediction prediction(6.0, /*remember_turns=*/true);
-  prediction.Remember({Walker(9.0, 4.0, 0.0)});
-  prediction.Remember({Walker(8.9, 4.0, -0.5)});
+  prediction.Remember({Walker(9.0, 4.0, 0.0)}, 0.5);
+  prediction.Remember({Walker(8.9, 4.0, -0.5)}, 0.6);
   ASSERT_EQ(prediction.turns(0).size(), 1u);
   EXPECT_NEAR(prediction.turns(0)[0].x(), 9.0, 1e-9);
   // Back at x = 7 walking to 9: turns there 4 s on, then walks back.
@@ -100,10 +102,50 @@ TEST(PeoplePredictionTest, TurnsWhereTheyStartedAndAtWalls) {
   EXPECT_NEAR(walls.Predict(people, 0, 10.0).x(), 5.0, 1e-9);
 }
 
+// Someone pacing x = 3 .. 9 at 0.5 m/s, standing 1 s at each end, watched
+// at 10 Hz from x = 9 (standing) on: where they are at time t.
+DynamicObstacle Pacer(double t) {
+  constexpr double kLeg = 12.0, kStand = 1.0, kPeriod = 2.0 * (kLeg + kStand);
+  double u = std::fmod(t, kPeriod);
+  double x = 9.0, vx = 0.0;
+  if (u < kStand) {
+  } else if ((u -= kStand) < kLeg) {
+    x = 9.0 - 0.5 * u, vx = -0.5;
+  } else if ((u -= kLeg) < kStand) {
+    x = 3.0;
+  } else {
+    u -= kStand;
+    x = 3.0 + 0.5 * u, vx = 0.5;
+  }
+  return Walker(x, 4.0, vx);
+}
+
+TEST(PeoplePredictionTest, ReplaysWhatTheyDidBefore) {
+  PeoplePrediction prediction(6.0, /*remember_turns=*/true, /*replay_history=*/true);
+  // On the way back, first time round (t = 16: from 3 towards 9, at x = 4):
+  // their walk retraced backwards, so 9 s on they are at 8.5, not standing
+  // 6 s on.
+  double t = 0.0;
+  for (; t < 16.0 - 1e-9; t += 0.1) prediction.Remember({Pacer(t)}, t);
+  std::vector<DynamicObstacle> now = {Pacer(t)};
+  prediction.Remember(now, t);
+  ASSERT_NEAR(now[0].position.x(), 4.0, 1e-6);
+  EXPECT_NEAR(prediction.Predict(now, 0, 9.0).x(), Pacer(t + 9.0).position.x(), 0.1);
+  // Second time round (t = 34, at x = 5.5 walking to 3): as the first time,
+  // the stand and the turn at 3 included.
+  for (; t < 34.0 - 1e-9; t += 0.1) prediction.Remember({Pacer(t)}, t);
+  now = {Pacer(t)};
+  prediction.Remember(now, t);
+  for (double ahead : {2.0, 4.0, 5.0, 8.0}) {
+    EXPECT_NEAR(prediction.Predict(now, 0, ahead).x(), Pacer(t + ahead).position.x(), 0.1)
+        << ahead << " s ahead";
+  }
+}
+
 TEST(PeoplePredictionTest, WithoutMemoryVelocityIsHeld) {
   PeoplePrediction prediction(3.0, /*remember_turns=*/false);
-  prediction.Remember({Walker(8.9, 4.0, 0.5)});
-  prediction.Remember({Walker(9.0, 4.0, -0.5)});
+  prediction.Remember({Walker(8.9, 4.0, 0.5)}, 0.7);
+  prediction.Remember({Walker(9.0, 4.0, -0.5)}, 0.8);
   EXPECT_TRUE(prediction.turns(0).empty());
   EXPECT_NEAR(prediction.Predict({Walker(7.0, 4.0, 0.5)}, 0, 8.0).x(), 8.5, 1e-9);
 }
