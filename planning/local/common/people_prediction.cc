@@ -61,12 +61,13 @@ void PeoplePrediction::Remember(const std::vector<DynamicObstacle>& people, doub
     if (!m.seen) {
       m.seen = true;
       m.first = people[q].position;
-      m.stood_first = speed < kWalkingMps;
+      m.stood_first = m.first_stood = speed < kWalkingMps;
     }
     if (speed < kWalkingMps) continue;
     const Vec2 heading = people[q].velocity / speed;
     if (m.stood_first) {  // walked off from where they stood
       AddTurn(m.first, &m.turns);
+      m.walked_off = static_cast<int>(m.places.size()) - 1;
       m.stood_first = false;
     }
     if (m.heading.squaredNorm() > 0.0 && heading.dot(m.heading) < kTurnCos) {
@@ -189,6 +190,13 @@ PeoplePrediction::Track PeoplePrediction::Replay(const DynamicObstacle& person,
   } else if (backward >= 0) {
     for (int j = backward - 1; j >= 0; --j) {
       track.push_back({m.times[backward] - m.times[j], m.places[j] + offset});
+    }
+    // Back where they stood when first seen: off again as they went then.
+    if (m.first_stood && m.walked_off > 0) {
+      const double back_s = m.times[backward] - m.times[0];
+      for (int j = m.walked_off; j < n; ++j) {
+        track.push_back({back_s + m.times[j] - m.times[m.walked_off - 1], m.places[j] + offset});
+      }
     }
   } else {
     return {};

@@ -18,7 +18,8 @@
 // kMinReplayS ago (within 0.3 m, heading within 45 degrees) is predicted
 // to walk on as they did then, at the pace they did; someone walking back
 // the way they came through a place is predicted to retrace their walk
-// there backwards. People who pace a line, or walk a loop, repeat
+// there backwards (and, back where they stood when first seen, walks off
+// again as they did then). People who pace a line, or walk a loop, repeat
 // themselves; the prediction above is for the first time round.
 //
 // People are identified by their place in the obstacle list (the episode's
@@ -67,13 +68,15 @@ class PeoplePrediction {
  private:
   struct Memory {
     bool seen = false;            // in a list before
-    bool stood_first = false;     // standing when first seen, not walked since
+    bool first_stood = false;     // standing when first seen
+    bool stood_first = false;     // ... and not walked since
     Vec2 first = Vec2::Zero();    // where first seen
     Vec2 heading = Vec2::Zero();  // last walking direction (unit), zero before
     double speed = 0.0;           // last walking speed
     std::vector<Vec2> turns;
     std::vector<double> times;    // replay_history: when they were seen ...
     std::vector<Vec2> places;     // ... where
+    int walked_off = -1;          // the sample they first walked at
   };
   // The walk replayed from memory (empty: nothing to replay).
   Track Replay(const DynamicObstacle& person, const Memory& memory, double speed,

@@ -131,6 +131,8 @@ TEST(PeoplePredictionTest, ReplaysWhatTheyDidBefore) {
   prediction.Remember(now, t);
   ASSERT_NEAR(now[0].position.x(), 4.0, 1e-6);
   EXPECT_NEAR(prediction.Predict(now, 0, 9.0).x(), Pacer(t + 9.0).position.x(), 0.1);
+  // ... and back at 9, where they stood when first seen, off again to 3.
+  EXPECT_NEAR(prediction.Predict(now, 0, 16.0).x(), Pacer(t + 16.0).position.x(), 0.1);
   // Second time round (t = 34, at x = 5.5 walking to 3): as the first time,
   // the stand and the turn at 3 included.
   for (; t < 34.0 - 1e-9; t += 0.1) prediction.Remember({Pacer(t)}, t);
