@@ -108,11 +108,10 @@ PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObsta
       min_along = kSameTurnM;
     }
   }
-  if (replay_history_ && index < memory_.size()) {
-    const Memory& m = memory_[index];
-    Vec2 walk = heading;
-    if (speed < kWalkingMps && m.heading.squaredNorm() > 0.0) walk = m.heading;
-    Track replayed = Replay(p, m, std::max(speed, m.speed), walk);
+  // Walking (or about to walk back from a turn): as they did before, if
+  // they walked here before. Someone slow anywhere else is not replayed.
+  if (replay_history_ && index < memory_.size() && speed >= kWalkingMps) {
+    Track replayed = Replay(p, memory_[index], speed, heading);
     if (!replayed.empty()) return replayed;
   }
   Track track = {{0.0, p.position}};

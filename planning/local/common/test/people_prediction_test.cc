@@ -142,6 +142,10 @@ TEST(PeoplePredictionTest, ReplaysWhatTheyDidBefore) {
     EXPECT_NEAR(prediction.Predict(now, 0, ahead).x(), Pacer(t + ahead).position.x(), 0.1)
         << ahead << " s ahead";
   }
+  // Held up where they walked before (0.1 m/s, not at a turn): not replayed
+  // at their old pace, their velocity held.
+  now = {Walker(5.0, 4.0, -0.1)};
+  EXPECT_NEAR(prediction.Predict(now, 0, 4.0).x(), 4.6, 1e-9);
 }
 
 TEST(PeoplePredictionTest, WithoutMemoryVelocityIsHeld) {
