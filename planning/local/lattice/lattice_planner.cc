@@ -16,6 +16,8 @@ namespace {
 
 // Largest route grid side (cells); beyond it the heuristic is straight-line.
 constexpr int kMaxRouteSide = 500;
+// People slower than this block the route grid (the heuristic) as walls.
+constexpr double kStandingMps = 0.1;
 
 double Sq(double x) { return x * x; }
 
@@ -70,6 +72,8 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
       CheckConfigField(kName, c.turn_rates() >= 1, "turn_rates", c.turn_rates(), ">= 1"),
       CheckConfigField(kName, c.heuristic_weight() >= 1.0, "heuristic_weight",
                        c.heuristic_weight(), ">= 1"),
+      CheckConfigField(kName, c.switch_weight() >= 0.0, "switch_weight", c.switch_weight(),
+                       ">= 0"),
       CheckConfigField(kName, c.reverse_weight() >= 0.0, "reverse_weight", c.reverse_weight(),
                        ">= 0"),
   };
@@ -113,6 +117,21 @@ void LatticePlanner::BuildRoute(const Costmap& costmap, const Vec2& from,
   for (int k = 0; k < n; ++k) {
     free[k] = costmap.DistanceAt(x0 + (k % route_w_ + 0.5) * res,
                                  y0 + (k / route_w_ + 0.5) * res) >= clear;
+  }
+  // People standing (or nearly) block the route as walls do: the way round
+  // them is what the search should look at first.
+  for (const Standing& p : standing_) {
+    const double r = p.radius + robot().radius_m + config_.person_margin_m();
+    const int i0 = std::max(0, static_cast<int>((p.at.x() - r - x0) / res));
+    const int i1 = std::min(route_w_ - 1, static_cast<int>((p.at.x() + r - x0) / res));
+    const int j0 = std::max(0, static_cast<int>((p.at.y() - r - y0) / res));
+    const int j1 = std::min(route_h_ - 1, static_cast<int>((p.at.y() + r - y0) / res));
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const Vec2 c(x0 + (i + 0.5) * res, y0 + (j + 0.5) * res);
+        if ((c - p.at).squaredNorm() < r * r) free[j * route_w_ + i] = 0;
+      }
+    }
   }
   const int ti = std::clamp(static_cast<int>((target.x() - x0) / res), 0, route_w_ - 1);
   const int tj = std::clamp(static_cast<int>((target.y() - y0) / res), 0, route_h_ - 1);
@@ -294,6 +313,11 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
       Node child{};
       if (!Simulate(costmap, node, v_cmd, w_cmd, near, escaping, &child)) continue;
       child.parent = index;
+      if (index == 0 && has_last_command_) {
+        child.g += config_.switch_weight() *
+                   (std::abs(v_cmd - last_command_.v) / r.v_max_mps +
+                    std::abs(w_cmd - last_command_.w) / r.w_max_radps);
+      }
       if (child.terminal) {
         child.f = child.g;  // reached the target: the time it took
       } else {
@@ -351,6 +375,10 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
     }
   }
 
+  standing_.clear();
+  for (int q : kept) {
+    if (all[q].velocity.norm() < kStandingMps) standing_.push_back({all[q].position, all[q].radius});
+  }
   target_ = Target(input);
   BuildRoute(costmap, robot_at, target_);
 
@@ -370,6 +398,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   int expansions = 0;
   for (bool escaping : {false, true}) {
     std::tie(best, expansions) = Search(costmap, input, commands, steps, escaping);
+    escaping_ = escaping;
     if (best > 0) break;
   }
   last_expansions_ = expansions;
@@ -377,6 +406,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   result.iterations = expansions;
   if (best <= 0) {  // every command breaks a limit: stop
     last_reached_ = false;
+    has_last_command_ = false;
     result.termination = PlanTermination::kInfeasible;
     result.trajectory = {input.pose};
     return result;
@@ -389,10 +419,13 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   result.trajectory.push_back(input.pose);
   for (int i : chain) result.trajectory.push_back({nodes_[i].x, nodes_[i].y, nodes_[i].theta});
   const Node& first = nodes_[chain.front()];
+  has_last_command_ = true;
+  last_command_ = {first.v_cmd, first.w_cmd};
   // The first substep of the first command, as the search simulated it.
-  result.command = ClampToLimits({first.v_cmd, first.w_cmd}, input.velocity, r, h);
-  result.termination =
-      expansions >= config_.max_expansions() ? PlanTermination::kApproximate : PlanTermination::kOk;
+  result.command = ClampToLimits(last_command_, input.velocity, r, h);
+  result.termination = escaping_ ? PlanTermination::kEvasive
+                       : expansions >= config_.max_expansions() ? PlanTermination::kApproximate
+                                                                : PlanTermination::kOk;
   return result;
 }
 

@@ -10,7 +10,8 @@
 // (the global path's point target_ahead_m ahead) ends the search with its
 // cost, one at the horizon with its cost plus the time the shortest way
 // round the walls from there to the target takes at full speed (the
-// heuristic, from a Dijkstra field over the map near the robot). People
+// heuristic, from a Dijkstra field over the map near the robot, people
+// standing still blocking it as walls do). People
 // are where PeoplePrediction puts them at each substep, so the way it
 // finds may wait, slow down or step aside for someone who will pass, and
 // pass behind them when they have. Walls and people are hard limits
@@ -38,8 +39,13 @@ class LatticePlanner : public LocalPlanner {
   std::unique_ptr<LocalPlanner> Clone() const override {
     return std::make_unique<LatticePlanner>(*this);
   }
-  void Reset() override { prediction_.Reset(); }
+  void Reset() override {
+    prediction_.Reset();
+    has_last_command_ = false;
+  }
 
+  // Termination: kEvasive when every command broke a person's margin and
+  // the least bad way out was taken, kApproximate when the budget ran out.
   // The last call's search: states expanded, and whether its best
   // sequence reaches the target (false: it ends at the horizon or where
   // the budget ran out).
@@ -91,12 +97,21 @@ class LatticePlanner : public LocalPlanner {
   // Scratch of one call (kept to reuse the memory).
   Vec2 target_ = Vec2::Zero();
   std::vector<Person> people_;
+  struct Standing {
+    Vec2 at;
+    double radius;
+  };
+  std::vector<Standing> standing_;  // people nearly still: blocked in the route
   std::vector<Vec2> predicted_;  // [sample * people + q]: where q is then
   double route_x0_ = 0.0, route_y0_ = 0.0;
   int route_w_ = 0, route_h_ = 0;
   std::vector<float> route_;     // metres to the target; < 0: unreachable
   std::vector<Node> nodes_;
   mutable std::vector<double> gap_scratch_;  // Simulate's, per near person
+  // The last call's command (for switch_weight), none after Reset().
+  bool has_last_command_ = false;
+  bool escaping_ = false;  // the last call's search had margins as costs
+  Twist last_command_;
   int last_expansions_ = 0;
   bool last_reached_ = false;
 };
