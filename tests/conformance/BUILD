@@ -36,6 +36,7 @@ cc_test(
     deps = [
         ":local_planner_conformance",
         "//planning/local/dwa:dwa_planner",
+        "//planning/local/lattice:lattice_planner",
         "//planning/local/straight_line:straight_line_planner",
         "//third_party:gtest_main",
     ],
