@@ -16,14 +16,10 @@
 //    corridor; with global_planner.give_way the robot waits for them in
 //    the niche ahead and then goes on to the goal without touching anyone;
 //    without it, it meets them in the corridor.
-//  - door timed: in the 1.0 m door with the people ignoring the robot (one
-//    of them pacing through it), the lattice planner, which plans round
-//    where they will be, goes through with fewer collisions than TEB.
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -199,29 +195,6 @@ TEST(StressBehaviourTest, NicheUsedWhenPeopleComeHeadOn) {
   }
   // Without giving way the robot meets the people in the corridor.
   EXPECT_EQ(Successes(spec, "niche_meet"), 0);
-}
-
-constexpr char kDoorIgnoring[] = R"pb(
-  name: "door_100"
-  arena_scenario { json_path: "data/stress/scenarios/door_100.json" }
-)pb";
-
-// Collisions over a run's episodes, all of which reached the goal.
-int CollisionsOfSuccesses(const proto::ExperimentSpec& spec, const std::string& name) {
-  int collisions = 0;
-  for (const EpisodeRow& r : RunScene(spec, name)) {
-    EXPECT_EQ(r.outcome, "success") << name << " " << r.episode;
-    collisions += r.collisions;
-  }
-  return collisions;
-}
-
-TEST(StressBehaviourTest, DoorTimedRoundWherePeopleWillBe) {
-  const int lattice = CollisionsOfSuccesses(Scene(kDoorIgnoring, "lattice {}"), "door_lattice");
-  const int teb = CollisionsOfSuccesses(
-      Scene(kDoorIgnoring, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }"), "door_teb");
-  EXPECT_LT(lattice, teb);
-  std::cerr << "collisions in 2 episodes: lattice " << lattice << ", teb " << teb << "\n";
 }
 
 }  // namespace

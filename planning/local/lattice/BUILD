@@ -32,6 +32,7 @@ cc_test(
     srcs = ["test/lattice_planner_test.cc"],
     deps = [
         ":lattice_planner",
+        "//planning/local/straight_line:straight_line_planner",
         "//planning/local/test_support:planner_scene",
         "//third_party:gtest_main",
     ],

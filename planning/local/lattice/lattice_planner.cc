@@ -224,7 +224,7 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
     const double margin =
         config_.person_margin_m() +
         std::min(config_.margin_growth_mps() * t, config_.person_clearance_m());
-    const Vec2* at = &predicted_[(sample0 + s) * num_people];
+    const Vec2* at = predicted_.data() + (sample0 + s) * num_people;
     for (size_t n = 0; n < count; ++n) {
       const int q = near[n];
       const double gap =
@@ -376,7 +376,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   }
 
   standing_.clear();
-  for (int q : kept) {
+  for (int q : config_.route_around_standing() ? kept : std::vector<int>()) {
     if (all[q].velocity.norm() < kStandingMps) standing_.push_back({all[q].position, all[q].radius});
   }
   target_ = Target(input);

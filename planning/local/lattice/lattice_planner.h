@@ -10,8 +10,8 @@
 // (the global path's point target_ahead_m ahead) ends the search with its
 // cost, one at the horizon with its cost plus the time the shortest way
 // round the walls from there to the target takes at full speed (the
-// heuristic, from a Dijkstra field over the map near the robot, people
-// standing still blocking it as walls do). People
+// heuristic, from a Dijkstra field over the map near the robot;
+// route_around_standing: people standing still block it as walls do). People
 // are where PeoplePrediction puts them at each substep, so the way it
 // finds may wait, slow down or step aside for someone who will pass, and
 // pass behind them when they have. Walls and people are hard limits

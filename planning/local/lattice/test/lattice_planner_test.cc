@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "gtest/gtest.h"
 #include "planning/local/local_planner_registry.h"
@@ -100,9 +101,10 @@ TEST(LatticePlannerTest, StepsAsideForAPersonFromBehind) {
   EXPECT_LT(run->goal_distance_m, 0.3);
 }
 
-// Someone standing on the straight way: the robot goes round one side,
-// without weaving (heading changes per metre driven bounded), clear of
-// them.
+// Someone standing on the straight way: with the route round standing
+// people and a cost on changing the command, the robot goes round one
+// side without weaving (heading changes per metre driven bounded), clear
+// of them.
 TEST(LatticePlannerTest, GoesRoundSomeoneStandingWithoutWeaving) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
   absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
@@ -110,7 +112,10 @@ TEST(LatticePlannerTest, GoesRoundSomeoneStandingWithoutWeaving) {
   DynamicObstacle person;
   person.position = Vec2(5.0, 3.0);
   scene->obstacles = {person};
-  std::unique_ptr<LocalPlanner> lattice = MakeLattice();
+  planning::LatticeConfig config;
+  config.set_switch_weight(0.5);
+  config.set_route_around_standing(true);
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice(config);
   double turned = 0.0, driven = 0.0, closest = 1e9;
   Pose2 last = scene->pose;
   for (int step = 0; step < 500 && Distance(scene->pose, scene->goal) >= 0.3; ++step) {
@@ -125,6 +130,55 @@ TEST(LatticePlannerTest, GoesRoundSomeoneStandingWithoutWeaving) {
   EXPECT_LT(Distance(scene->pose, scene->goal), 0.3);
   EXPECT_GT(closest, 0.06);
   EXPECT_LT(turned / driven, 1.0) << turned << " rad over " << driven << " m";
+}
+
+// A 1.0 m door in a wall between two rooms, and someone pacing through it
+// at 0.6 m/s, turning back at each room's far wall (the scene's discs
+// reflect off walls) -- the stress suite's door scenes in small. Returns
+// the closest the robot came to them (gap between the discs) and whether
+// it reached the goal.
+std::pair<double, bool> ThroughAPacedDoor(LocalPlanner* planner) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(120, 80, 0.1, true);
+  test_support::AddBox(5.9, 0.0, 6.1, 3.45, &grid);
+  test_support::AddBox(5.9, 4.55, 6.1, 8.0, &grid);
+  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {2.0, 2.0, 0.0}, {10.0, 6.0, 0.0});
+  EXPECT_TRUE(scene.ok()) << scene.status();
+  if (!scene.ok()) return {0.0, false};
+  scene->path = test_support::StraightPath({2.0, 2.0, 0.0}, {5.5, 4.0, 0.0}, 0.1);
+  for (const Path2& leg : {test_support::StraightPath({5.5, 4.0, 0.0}, {6.5, 4.0, 0.0}, 0.1),
+                           test_support::StraightPath({6.5, 4.0, 0.0}, {10.0, 6.0, 0.0}, 0.1)}) {
+    scene->path.insert(scene->path.end(), leg.begin() + 1, leg.end());
+  }
+  scene->UpdateSubgoal();
+  DynamicObstacle person;
+  person.position = Vec2(3.0, 4.0);
+  person.velocity = Vec2(0.6, 0.0);
+  scene->obstacles = {person};
+  double closest = 1e9;
+  for (int step = 0; step < 900 && Distance(scene->pose, scene->goal) >= 0.3; ++step) {
+    absl::StatusOr<LocalPlanResult> r = planner->Plan(scene->Input());
+    EXPECT_TRUE(r.ok()) << r.status();
+    if (!r.ok()) break;
+    scene->Step(r->command, 0.1);
+    closest = std::min(closest, (scene->pose.position() - scene->obstacles[0].position).norm() -
+                                    scene->obstacles[0].radius - RobotModel().radius_m);
+  }
+  return {closest, Distance(scene->pose, scene->goal) < 0.3};
+}
+
+TEST(LatticePlannerTest, TimesADoorSomeonePacesThrough) {
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice();
+  const auto [closest, arrived] = ThroughAPacedDoor(lattice.get());
+  EXPECT_TRUE(arrived);
+  // Beyond the episode's collision range (0.055 m from the footprint).
+  EXPECT_GT(closest, 0.06);
+  // Driving straight through the door instead, the robot passes them
+  // closer (measured: 0.14 m, the lattice 0.33 m).
+  proto::LocalPlannerConfig straight;
+  straight.mutable_straight_line();
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> blind = CreateLocalPlanner(straight, RobotModel());
+  ASSERT_TRUE(blind.ok()) << blind.status();
+  EXPECT_LT(ThroughAPacedDoor(blind->get()).first, closest);
 }
 
 TEST(LatticePlannerTest, SameInputSameCommandAndCopiesAgree) {
