@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <memory>
-#include <utility>
 
 #include "gtest/gtest.h"
 #include "planning/local/local_planner_registry.h"
@@ -28,7 +27,10 @@ std::unique_ptr<LocalPlanner> MakeLattice(
 
 struct Drive {
   double goal_distance_m = 0.0;
-  double min_wall_m = 1e9;  // robot centre to the map's walls
+  double min_wall_m = 1e9;    // robot centre to the map's walls
+  double min_person_m = 1e9;  // gap between the robot's and the first obstacle's discs
+  double turned_rad = 0.0;    // heading changes, summed
+  double driven_m = 0.0;
   int steps = 0;
 };
 
@@ -40,8 +42,16 @@ Drive DriveToGoal(LocalPlanner* planner, PlannerScene* scene, int max_steps) {
     absl::StatusOr<LocalPlanResult> r = planner->Plan(scene->Input());
     EXPECT_TRUE(r.ok()) << r.status();
     if (!r.ok()) break;
+    const Pose2 last = scene->pose;
     scene->Step(r->command, 0.1);
     d.min_wall_m = std::min(d.min_wall_m, scene->costmap->DistanceAt(scene->pose.x, scene->pose.y));
+    d.turned_rad += std::abs(WrapAngle(scene->pose.theta - last.theta));
+    d.driven_m += Distance(scene->pose, last);
+    if (!scene->obstacles.empty()) {
+      const DynamicObstacle& p = scene->obstacles[0];
+      d.min_person_m = std::min(d.min_person_m, (scene->pose.position() - p.position).norm() -
+                                                    p.radius - RobotModel().radius_m);
+    }
   }
   d.goal_distance_m = Distance(scene->pose, scene->goal);
   return d;
@@ -116,34 +126,22 @@ TEST(LatticePlannerTest, GoesRoundSomeoneStandingWithoutWeaving) {
   config.set_switch_weight(0.5);
   config.set_route_around_standing(true);
   std::unique_ptr<LocalPlanner> lattice = MakeLattice(config);
-  double turned = 0.0, driven = 0.0, closest = 1e9;
-  Pose2 last = scene->pose;
-  for (int step = 0; step < 500 && Distance(scene->pose, scene->goal) >= 0.3; ++step) {
-    absl::StatusOr<LocalPlanResult> r = lattice->Plan(scene->Input());
-    ASSERT_TRUE(r.ok()) << r.status();
-    scene->Step(r->command, 0.1);
-    turned += std::abs(WrapAngle(scene->pose.theta - last.theta));
-    driven += Distance(scene->pose, last);
-    last = scene->pose;
-    closest = std::min(closest, (scene->pose.position() - person.position).norm() - 0.6);
-  }
-  EXPECT_LT(Distance(scene->pose, scene->goal), 0.3);
-  EXPECT_GT(closest, 0.06);
-  EXPECT_LT(turned / driven, 1.0) << turned << " rad over " << driven << " m";
+  const Drive d = DriveToGoal(lattice.get(), &*scene, 500);
+  EXPECT_LT(d.goal_distance_m, 0.3);
+  EXPECT_GT(d.min_person_m, 0.06);
+  EXPECT_LT(d.turned_rad / d.driven_m, 1.0) << d.turned_rad << " rad over " << d.driven_m << " m";
 }
 
 // A 1.0 m door in a wall between two rooms, and someone pacing through it
 // at 0.6 m/s, turning back at each room's far wall (the scene's discs
-// reflect off walls) -- the stress suite's door scenes in small. Returns
-// the closest the robot came to them (gap between the discs) and whether
-// it reached the goal.
-std::pair<double, bool> ThroughAPacedDoor(LocalPlanner* planner) {
+// reflect off walls) -- the stress suite's door scenes in small.
+Drive ThroughAPacedDoor(LocalPlanner* planner) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(120, 80, 0.1, true);
   test_support::AddBox(5.9, 0.0, 6.1, 3.45, &grid);
   test_support::AddBox(5.9, 4.55, 6.1, 8.0, &grid);
   absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {2.0, 2.0, 0.0}, {10.0, 6.0, 0.0});
   EXPECT_TRUE(scene.ok()) << scene.status();
-  if (!scene.ok()) return {0.0, false};
+  if (!scene.ok()) return Drive();
   scene->path = test_support::StraightPath({2.0, 2.0, 0.0}, {5.5, 4.0, 0.0}, 0.1);
   for (const Path2& leg : {test_support::StraightPath({5.5, 4.0, 0.0}, {6.5, 4.0, 0.0}, 0.1),
                            test_support::StraightPath({6.5, 4.0, 0.0}, {10.0, 6.0, 0.0}, 0.1)}) {
@@ -154,31 +152,22 @@ std::pair<double, bool> ThroughAPacedDoor(LocalPlanner* planner) {
   person.position = Vec2(3.0, 4.0);
   person.velocity = Vec2(0.6, 0.0);
   scene->obstacles = {person};
-  double closest = 1e9;
-  for (int step = 0; step < 900 && Distance(scene->pose, scene->goal) >= 0.3; ++step) {
-    absl::StatusOr<LocalPlanResult> r = planner->Plan(scene->Input());
-    EXPECT_TRUE(r.ok()) << r.status();
-    if (!r.ok()) break;
-    scene->Step(r->command, 0.1);
-    closest = std::min(closest, (scene->pose.position() - scene->obstacles[0].position).norm() -
-                                    scene->obstacles[0].radius - RobotModel().radius_m);
-  }
-  return {closest, Distance(scene->pose, scene->goal) < 0.3};
+  return DriveToGoal(planner, &*scene, 900);
 }
 
 TEST(LatticePlannerTest, TimesADoorSomeonePacesThrough) {
   std::unique_ptr<LocalPlanner> lattice = MakeLattice();
-  const auto [closest, arrived] = ThroughAPacedDoor(lattice.get());
-  EXPECT_TRUE(arrived);
+  const Drive d = ThroughAPacedDoor(lattice.get());
+  EXPECT_LT(d.goal_distance_m, 0.3);
   // Beyond the episode's collision range (0.055 m from the footprint).
-  EXPECT_GT(closest, 0.06);
+  EXPECT_GT(d.min_person_m, 0.06);
   // Driving straight through the door instead, the robot passes them
   // closer (measured: 0.14 m, the lattice 0.33 m).
   proto::LocalPlannerConfig straight;
   straight.mutable_straight_line();
   absl::StatusOr<std::unique_ptr<LocalPlanner>> blind = CreateLocalPlanner(straight, RobotModel());
   ASSERT_TRUE(blind.ok()) << blind.status();
-  EXPECT_LT(ThroughAPacedDoor(blind->get()).first, closest);
+  EXPECT_LT(ThroughAPacedDoor(blind->get()).min_person_m, d.min_person_m);
 }
 
 TEST(LatticePlannerTest, SameInputSameCommandAndCopiesAgree) {
