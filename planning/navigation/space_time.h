@@ -10,12 +10,11 @@
 // 4-neighbour steps in turn: an octagon, within 6 % of a disc) and cut by
 // the walls (wall_clearance_m from the known map) and by the people where
 // they are predicted then (a disc of their radius + person_clearance_m,
-// grown by half the way they walk in a step). A person is predicted to
-// walk on at their velocity for prediction_s, then stand -- unless they
-// have been seen turning back this episode (remember_turns): people who
-// pace a line turn at the same places again, so where one of their turning
-// points lies ahead on their line they are predicted to turn there and walk
-// back, for the whole horizon. The first layer that reaches the target gives
+// grown by half the way they walk in a step). People are predicted by
+// PeoplePrediction (planning/local/common/people_prediction.h, without the
+// map or the replay): their velocity for prediction_s, then standing --
+// unless they have been seen turning back this episode (remember_turns),
+// where they are predicted to turn at the same places again. The first layer that reaches the target gives
 // the earliest way there, waiting where waiting is what it takes; the local
 // planner is led along its first lead_s (Update() returns that stretch).
 // With nobody within engage_m, or no way within the horizon, the global path
@@ -46,7 +45,8 @@ class SpaceTime {
   // New episode.
   void Reset();
 
-  // One update at simulation time `time_s`: `path` is the global path (robot to goal, may be empty).
+  // One update at simulation time `time_s`: `path` is the global path
+  // (robot to goal, may be empty).
   // Returns the first lead_s of the planned way while it leads, null
   // otherwise. The pointer stays valid until the next Update() or Reset().
   const Path2* Update(double time_s, const Pose2& robot, const Path2& path,
