@@ -255,8 +255,19 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
   return true;
 }
 
+std::vector<std::pair<double, double>> LatticePlanner::Commands(
+    const RobotModel& r, const planning::LatticeConfig& config) {
+  std::vector<double> speeds = {r.v_max_mps, 0.5 * r.v_max_mps, 0.0};
+  if (r.v_min_mps < 0.0) speeds.push_back(r.v_min_mps);
+  std::vector<std::pair<double, double>> commands;
+  const int n = config.turn_rates();
+  for (double v : speeds) {
+    for (int d = -n; d <= n; ++d) commands.push_back({v, r.w_max_radps * d / n});
+  }
+  return commands;
+}
+
 std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPlanInput& input,
-                                           const std::vector<std::pair<double, double>>& commands,
                                            int steps, bool escaping) {
   const RobotModel& r = robot();
   const int substeps = config_.substeps();
@@ -309,7 +320,7 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
         near.push_back(static_cast<int>(q));
       }
     }
-    for (const auto& [v_cmd, w_cmd] : commands) {
+    for (const auto& [v_cmd, w_cmd] : commands_) {
       Node child{};
       if (!Simulate(costmap, node, v_cmd, w_cmd, near, escaping, &child)) continue;
       child.parent = index;
@@ -382,37 +393,24 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   target_ = Target(input);
   BuildRoute(costmap, robot_at, target_);
 
-  // The commands tried from every state.
   const RobotModel& r = robot();
-  std::vector<double> speeds = {r.v_max_mps, 0.5 * r.v_max_mps, 0.0};
-  if (r.v_min_mps < 0.0) speeds.push_back(r.v_min_mps);
-  std::vector<std::pair<double, double>> commands;
-  const int n = config_.turn_rates();
-  for (double v : speeds) {
-    for (int d = -n; d <= n; ++d) commands.push_back({v, r.w_max_radps * d / n});
-  }
-
   // First with the people's margins as hard limits; when every command
   // breaks one (someone walks into the robot), again with them as costs.
   int best = -1;
   int expansions = 0;
   for (bool escaping : {false, true}) {
-    std::tie(best, expansions) = Search(costmap, input, commands, steps, escaping);
+    std::tie(best, expansions) = Search(costmap, input, steps, escaping);
     escaping_ = escaping;
     if (best > 0) break;
   }
-  last_expansions_ = expansions;
   LocalPlanResult result;
   result.iterations = expansions;
   if (best <= 0) {  // every command breaks a limit: stop
-    last_reached_ = false;
     has_last_command_ = false;
     result.termination = PlanTermination::kInfeasible;
     result.trajectory = {input.pose};
     return result;
   }
-  last_reached_ = std::hypot(nodes_[best].x - target_.x(), nodes_[best].y - target_.y()) <=
-                  config_.target_radius_m();
   std::vector<int> chain;
   for (int i = best; i > 0; i = nodes_[i].parent) chain.push_back(i);
   std::reverse(chain.begin(), chain.end());

@@ -45,13 +45,8 @@ class LatticePlanner : public LocalPlanner {
   }
 
   // Termination: kEvasive when every command broke a person's margin and
-  // the least bad way out was taken, kApproximate when the budget ran out.
-  // The last call's search: states expanded, and whether its best
-  // sequence reaches the target (false: it ends at the horizon or where
-  // the budget ran out).
-  int last_expansions() const { return last_expansions_; }
-  bool last_reached_target() const { return last_reached_; }
-  const PeoplePrediction& prediction() const { return prediction_; }
+  // the least bad way out was taken, kApproximate when the budget ran out;
+  // iterations: the states expanded.
 
  private:
   struct Node {
@@ -72,7 +67,12 @@ class LatticePlanner : public LocalPlanner {
                  const planning::LatticeConfig& config)
       : LocalPlanner(std::move(name), robot),
         config_(config),
-        prediction_(config.prediction_s(), config.remember_turns(), config.replay_history()) {}
+        prediction_(config.prediction_s(), config.remember_turns(), config.replay_history()),
+        commands_(Commands(robot, config)) {}
+
+  // The commands tried from every state (v, w).
+  static std::vector<std::pair<double, double>> Commands(const RobotModel& robot,
+                                                         const planning::LatticeConfig& config);
 
   LocalPlanResult DoPlan(const LocalPlanInput& input) override;
 
@@ -87,12 +87,12 @@ class LatticePlanner : public LocalPlanner {
                 const std::vector<int>& near, bool escaping, Node* to) const;
   // A* over nodes_ from the robot's state; the best node (-1: none, 0: the
   // root alone) and the states expanded.
-  std::pair<int, int> Search(const Costmap& costmap, const LocalPlanInput& input,
-                             const std::vector<std::pair<double, double>>& commands,
-                             int steps, bool escaping);
+  std::pair<int, int> Search(const Costmap& costmap, const LocalPlanInput& input, int steps,
+                             bool escaping);
 
   planning::LatticeConfig config_;
   PeoplePrediction prediction_;
+  std::vector<std::pair<double, double>> commands_;
 
   // Scratch of one call (kept to reuse the memory).
   Vec2 target_ = Vec2::Zero();
@@ -112,8 +112,6 @@ class LatticePlanner : public LocalPlanner {
   bool has_last_command_ = false;
   bool escaping_ = false;  // the last call's search had margins as costs
   Twist last_command_;
-  int last_expansions_ = 0;
-  bool last_reached_ = false;
 };
 
 }  // namespace aio
