@@ -47,7 +47,7 @@ class OracleSwitch : public PlannerSwitch {
       std::unique_ptr<LocalPlanner> copy = (*context.candidates)[k]->Clone();
       // Start it as the switching planner would if it took over now.
       if (k != context.active && context.active >= 0 && context.reset_on_switch) {
-        copy->Reset();
+        copy->TakeOver();
       }
       absl::StatusOr<RolloutOutcome> outcome =
           world->RollOut(copy.get(), config_.horizon_s());

@@ -97,6 +97,17 @@ class LocalPlanner {
   // numbers (the random switch) seed from it, all others ignore it.
   virtual void Reseed(uint64_t /*episode_seed*/) {}
 
+  // Called by a switching planner (reset_on_switch) when this planner is
+  // handed the robot: drops what was planned before (warm starts); by
+  // default all of Reset(). Memory Observe() keeps up to date is kept.
+  virtual void TakeOver() { Reset(); }
+  // Shown the input of a call in which another planner drives (a switching
+  // planner's idle candidates, every call): a planner that remembers the
+  // scene (the lattice's record of where each person walked) keeps that
+  // memory up to date, so that it plans as well when handed the robot as
+  // if it had driven all along. Does nothing by default.
+  virtual void Observe(const LocalPlanInput& /*input*/) {}
+
   // A copy with the same configuration and internal state (warm starts,
   // scan histories, switch state): what a look-ahead rollout drives so
   // that this planner is left untouched.

@@ -182,7 +182,7 @@ void SwitchingPlanner::Decide(const LocalPlanInput& input) {
   const int chosen = k.ok() ? *k : (active_ >= 0 ? active_ : 0);
   if (chosen != active_) {
     if (active_ >= 0) ++switches_;
-    if (active_ >= 0 && config_.reset_on_switch()) candidates_[chosen]->Reset();
+    if (active_ >= 0 && config_.reset_on_switch()) candidates_[chosen]->TakeOver();
     active_ = chosen;
   }
 }
@@ -191,6 +191,9 @@ LocalPlanResult SwitchingPlanner::DoPlan(const LocalPlanInput& input) {
   if (active_ < 0 || input.time_s + kTimeSlackS >= next_decision_s_) {
     Decide(input);
     next_decision_s_ = input.time_s + config_.decision_period_s();
+  }
+  for (size_t k = 0; k < candidates_.size(); ++k) {
+    if (static_cast<int>(k) != active_) candidates_[k]->Observe(input);
   }
   LocalPlanner& driver = *candidates_[active_];
   absl::StatusOr<LocalPlanResult> result = driver.Plan(input);

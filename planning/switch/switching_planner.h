@@ -8,10 +8,13 @@
 //    subgoal in polar form, velocity; MakeSwitchObservation) and asks its
 //    PlannerSwitch for a candidate.
 //  - Each call plans with the selected candidate only; the others are not
-//    called (on demand, as the paper's service calls).
-//  - A candidate that takes over from another is Reset first when
-//    reset_on_switch (its warm start or scan history is from before its
-//    pause), so it starts from the current state.
+//    called (on demand, as the paper's service calls), only shown the
+//    input (Observe: what a candidate remembers of the scene, the
+//    lattice's record of the people, stays current).
+//  - A candidate that takes over from another is told first (TakeOver)
+//    when reset_on_switch (its warm start or scan history is from before
+//    its pause; by default that is a Reset), so it starts from the
+//    current state.
 //  - The result's driven_by names the candidate; decisions(), switches()
 //    count what it did this episode.
 //  - The static and dynamic scans come from the input (the navigation

@@ -28,6 +28,11 @@ constexpr double kMinReplayS = 3.0;
 constexpr double kReplayNearM = 0.3;
 constexpr double kReplayCos = 0.7;
 constexpr double kHistoryStepS = 0.1 - 1e-6;
+// Where someone stood when first seen is where they set off from (a
+// scenario waypoint: the standing was their start delay); coming back they
+// turn this near it, without standing (the waypoint radius of the arena
+// scenario format, sim's waypoint_radius_m).
+constexpr double kSetOffReachM = 0.5;
 
 void AddTurn(const Vec2& at, std::vector<Vec2>* turns) {
   for (Vec2& t : *turns) {
@@ -123,11 +128,14 @@ PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObsta
   // walls met within hold_s.
   Vec2 at = p.position;
   double time = 0.0;
+  const bool set_off = index < memory_.size() && memory_[index].first_stood;
+  const Vec2 first = set_off ? memory_[index].first : Vec2::Zero();
   for (int bounce = 0; bounce < kMaxBounces; ++bounce) {
     double next = std::numeric_limits<double>::infinity();
     for (const Vec2& turn : seen) {
       const Vec2 d = turn - at;
-      const double along = d.dot(heading);
+      double along = d.dot(heading);
+      if (set_off && (turn - first).norm() < kSameTurnM) along -= kSetOffReachM;
       const double lateral = std::abs(d.x() * heading.y() - d.y() * heading.x());
       if (along > min_along && lateral < kOnLineM) next = std::min(next, along);
     }
@@ -187,14 +195,21 @@ PeoplePrediction::Track PeoplePrediction::Replay(const DynamicObstacle& person,
       track.push_back({m.times[j] - m.times[forward], m.places[j] + offset});
     }
   } else if (backward >= 0) {
-    for (int j = backward - 1; j >= 0; --j) {
+    // Back near where they stood when first seen (kSetOffReachM): off again
+    // as they went then, without the stand.
+    const bool set_off = m.first_stood && m.walked_off > 0;
+    int stop = 0;
+    if (set_off) {
+      stop = std::min(m.walked_off, backward);
+      while (stop < backward && (m.places[stop] - m.first).norm() < kSetOffReachM) ++stop;
+    }
+    for (int j = backward - 1; j >= stop; --j) {
       track.push_back({m.times[backward] - m.times[j], m.places[j] + offset});
     }
-    // Back where they stood when first seen: off again as they went then.
-    if (m.first_stood && m.walked_off > 0) {
-      const double back_s = m.times[backward] - m.times[0];
-      for (int j = m.walked_off; j < n; ++j) {
-        track.push_back({back_s + m.times[j] - m.times[m.walked_off - 1], m.places[j] + offset});
+    if (set_off) {
+      const double back_s = m.times[backward] - m.times[stop];
+      for (int j = stop + 1; j < n; ++j) {
+        track.push_back({back_s + m.times[j] - m.times[stop], m.places[j] + offset});
       }
     }
   } else {

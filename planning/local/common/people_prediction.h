@@ -9,7 +9,9 @@
 // predicted to turn there and walk back, for any horizon. One who has
 // slowed down at one of their turning points is about to walk back the way
 // they came, at the speed they came. A person first seen standing who then
-// walks off started from a turning point: where they stood counts as one.
+// walks off started from a turning point (a scenario waypoint; the stand
+// was their start delay): coming back they turn 0.5 m short of where they
+// stood (the waypoint radius) without standing again.
 // Given the map (SetMap), a person whose line meets a wall within hold_s
 // is predicted to turn back there, clear of it.
 //
@@ -18,9 +20,10 @@
 // kMinReplayS ago (within 0.3 m, heading within 45 degrees) is predicted
 // to walk on as they did then, at the pace they did; someone walking back
 // the way they came through a place is predicted to retrace their walk
-// there backwards (and, back where they stood when first seen, walks off
-// again as they did then). People who pace a line, or walk a loop, repeat
-// themselves; the prediction above is for the first time round.
+// there backwards (and, back near where they stood when first seen, walks
+// off again as they did then, the stand left out). People who pace a line,
+// or walk a loop, repeat themselves; the prediction above is for the first
+// time round.
 //
 // People are identified by their place in the obstacle list (the episode's
 // order); Remember() is called once per update with the current list.

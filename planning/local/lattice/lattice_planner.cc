@@ -267,7 +267,7 @@ std::vector<std::pair<double, double>> LatticePlanner::Commands(
   return commands;
 }
 
-std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPlanInput& input,
+LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap, const LocalPlanInput& input,
                                            int steps, bool escaping) {
   const RobotModel& r = robot();
   const int substeps = config_.substeps();
@@ -291,8 +291,9 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   int64_t order = 0;
   open.push({root.f, order++, 0});
-  int best = -1;
-  int expansions = 0;
+  SearchResult result;
+  int& best = result.best;
+  int& expansions = result.expansions;
   std::vector<int> near;
   const double reach = r.v_max_mps * config_.step_s();
   while (!open.empty()) {
@@ -301,9 +302,13 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
     const Node node = nodes_[index];
     if (node.terminal) {
       best = index;
+      result.complete = true;
       break;
     }
-    if (expansions >= config_.max_expansions()) break;
+    if (expansions >= config_.max_expansions()) {
+      result.budget_spent = true;
+      break;
+    }
     ++expansions;
     // The people who could come within the band during this step.
     near.clear();
@@ -345,7 +350,7 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
       open.push({child.f, order++, static_cast<int>(nodes_.size()) - 1});
     }
   }
-  // Out of budget: the most promising state found.
+  // Out of budget, or every way ends short: the most promising state found.
   if (best < 0) {
     double best_f = std::numeric_limits<double>::infinity();
     for (size_t i = 1; i < nodes_.size(); ++i) {
@@ -355,7 +360,30 @@ std::pair<int, int> LatticePlanner::Search(const Costmap& costmap, const LocalPl
       }
     }
   }
-  return {best, expansions};
+  return result;
+}
+
+int LatticePlanner::FollowLastPlan(const Costmap& costmap, double time_s, int steps) {
+  const long gone = std::lround(std::max(0.0, time_s - last_plan_s_) / config_.step_s());
+  if (last_plan_.empty() || gone >= static_cast<long>(last_plan_.size())) return -1;
+  last_plan_.erase(last_plan_.begin(), last_plan_.begin() + gone);
+  last_plan_s_ += gone * config_.step_s();
+  std::vector<int> everyone(people_.size());
+  for (size_t q = 0; q < everyone.size(); ++q) everyone[q] = static_cast<int>(q);
+  int at = 0;
+  for (int k = 0; k < steps; ++k) {
+    const auto& [v_cmd, w_cmd] = last_plan_[std::min<size_t>(k, last_plan_.size() - 1)];
+    Node next{};
+    if (!Simulate(costmap, nodes_[at], v_cmd, w_cmd, everyone, /*escaping=*/false, &next)) {
+      return -1;
+    }
+    next.parent = at;
+    next.f = next.g;
+    nodes_.push_back(next);
+    at = static_cast<int>(nodes_.size()) - 1;
+    if (next.terminal) break;
+  }
+  return at;
 }
 
 LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
@@ -397,14 +425,25 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   // First with the people's margins as hard limits; when every command
   // breaks one (someone walks into the robot), again with them as costs.
   int best = -1;
-  int expansions = 0;
+  SearchResult search;
+  bool followed = false;
   for (bool escaping : {false, true}) {
-    std::tie(best, expansions) = Search(costmap, input, steps, escaping);
+    search = Search(costmap, input, steps, escaping);
+    best = search.best;
     escaping_ = escaping;
-    if (best > 0) break;
+    if (best > 0 && search.complete) break;
+    if (!escaping && config_.follow_last_plan()) {
+      const int again = FollowLastPlan(costmap, input.time_s, steps);
+      if (again > 0) {
+        best = again;
+        followed = true;
+        break;
+      }
+    }
+    if (best > 0 && (escaping || search.budget_spent || !config_.escape_dead_ends())) break;
   }
   LocalPlanResult result;
-  result.iterations = expansions;
+  result.iterations = search.expansions;
   if (best <= 0) {  // every command breaks a limit: stop
     has_last_command_ = false;
     result.termination = PlanTermination::kInfeasible;
@@ -416,14 +455,21 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   std::reverse(chain.begin(), chain.end());
   result.trajectory.push_back(input.pose);
   for (int i : chain) result.trajectory.push_back({nodes_[i].x, nodes_[i].y, nodes_[i].theta});
+  if (!followed) {
+    last_plan_.clear();
+    last_plan_s_ = input.time_s;
+    if (!escaping_ && search.complete) {
+      for (int i : chain) last_plan_.push_back({nodes_[i].v_cmd, nodes_[i].w_cmd});
+    }
+  }
   const Node& first = nodes_[chain.front()];
   has_last_command_ = true;
   last_command_ = {first.v_cmd, first.w_cmd};
   // The first substep of the first command, as the search simulated it.
   result.command = ClampToLimits(last_command_, input.velocity, r, h);
-  result.termination = escaping_ ? PlanTermination::kEvasive
-                       : expansions >= config_.max_expansions() ? PlanTermination::kApproximate
-                                                                : PlanTermination::kOk;
+  result.termination = escaping_                           ? PlanTermination::kEvasive
+                       : search.budget_spent || !search.complete ? PlanTermination::kApproximate
+                                                                 : PlanTermination::kOk;
   return result;
 }
 

@@ -17,7 +17,12 @@
 // pass behind them when they have. Walls and people are hard limits
 // (their margins are never entered, except to get out of one already
 // entered) with a soft band beyond. The command sent is the first of the
-// best sequence; the next call searches again from where the robot is.
+// best sequence; the next call searches again from where the robot is,
+// and when its budget runs out before it finds a way, drives the last
+// call's way if that still holds (follow_last_plan). When every way runs
+// into a margin within the horizon (escape_dead_ends), or every command
+// does now, the search runs again with the margins as costs. Idle in a
+// switch it keeps watching the people (Observe).
 
 #include <cstdint>
 #include <memory>
@@ -41,12 +46,23 @@ class LatticePlanner : public LocalPlanner {
   }
   void Reset() override {
     prediction_.Reset();
+    TakeOver();
+  }
+  // Handed the robot by a switch: the people's walks seen meanwhile
+  // (Observe) are kept.
+  void TakeOver() override {
     has_last_command_ = false;
+    last_plan_.clear();
+  }
+  void Observe(const LocalPlanInput& input) override {
+    prediction_.Remember(*input.obstacles, input.time_s);
   }
 
-  // Termination: kEvasive when every command broke a person's margin and
-  // the least bad way out was taken, kApproximate when the budget ran out;
-  // iterations: the states expanded.
+  // Termination: kEvasive when every command broke a person's margin (or,
+  // escape_dead_ends, every way ran into one within the horizon) and the
+  // least bad way out was taken, kApproximate when the budget ran out (the
+  // last call's way followed, follow_last_plan, or the most promising
+  // state); iterations: the states expanded.
 
  private:
   struct Node {
@@ -85,10 +101,21 @@ class LatticePlanner : public LocalPlanner {
   // (escaping: a person's margin is a cost, escape_weight, not a limit).
   bool Simulate(const Costmap& costmap, const Node& from, double v_cmd, double w_cmd,
                 const std::vector<int>& near, bool escaping, Node* to) const;
-  // A* over nodes_ from the robot's state; the best node (-1: none, 0: the
-  // root alone) and the states expanded.
-  std::pair<int, int> Search(const Costmap& costmap, const LocalPlanInput& input, int steps,
-                             bool escaping);
+  struct SearchResult {
+    int best = -1;         // -1: none, 0: the root alone
+    int expansions = 0;
+    bool complete = false;      // best reached the target or the horizon
+    bool budget_spent = false;  // stopped at max_expansions
+  };
+  // A* over nodes_ from the robot's state.
+  SearchResult Search(const Costmap& costmap, const LocalPlanInput& input, int steps,
+                      bool escaping);
+  // The last call's commands (last_plan_) from the robot's state, appended
+  // to nodes_: the last node when the way holds to the target or the
+  // horizon (a shorter way runs on with its last command), else -1.
+  // Its steps are kept on the grid of step_s from when it was made (the
+  // ones gone by dropped; last_plan_s_ moves on by the steps dropped).
+  int FollowLastPlan(const Costmap& costmap, double time_s, int steps);
 
   planning::LatticeConfig config_;
   PeoplePrediction prediction_;
@@ -112,6 +139,10 @@ class LatticePlanner : public LocalPlanner {
   bool has_last_command_ = false;
   bool escaping_ = false;  // the last call's search had margins as costs
   Twist last_command_;
+  // The last call's way (v, w per step) when it reached the target or the
+  // horizon with the margins as limits; empty otherwise.
+  std::vector<std::pair<float, float>> last_plan_;
+  double last_plan_s_ = 0.0;  // when its first step began
 };
 
 }  // namespace aio

@@ -75,9 +75,11 @@ TEST(PeoplePredictionTest, TurnsWhereTheyStartedAndAtWalls) {
   prediction.Remember({Walker(8.9, 4.0, -0.5)}, 0.6);
   ASSERT_EQ(prediction.turns(0).size(), 1u);
   EXPECT_NEAR(prediction.turns(0)[0].x(), 9.0, 1e-9);
-  // Back at x = 7 walking to 9: turns there 4 s on, then walks back.
+  // Back at x = 7 walking to 9: turns 0.5 m short of it (the waypoint
+  // radius) 3 s on, then walks back.
   std::vector<DynamicObstacle> people = {Walker(7.0, 4.0, 0.5)};
-  EXPECT_NEAR(prediction.Predict(people, 0, 6.0).x(), 8.0, 1e-9);
+  EXPECT_NEAR(prediction.Predict(people, 0, 3.0).x(), 8.5, 1e-9);
+  EXPECT_NEAR(prediction.Predict(people, 0, 6.0).x(), 7.0, 1e-9);
 
   // A 10 m room (0.1 m cells, walls on the border): someone walking at
   // 0.5 m/s towards the wall at x = 10 from x = 8 turns short of it.
@@ -102,42 +104,42 @@ TEST(PeoplePredictionTest, TurnsWhereTheyStartedAndAtWalls) {
   EXPECT_NEAR(walls.Predict(people, 0, 10.0).x(), 5.0, 1e-9);
 }
 
-// Someone pacing x = 3 .. 9 at 0.5 m/s, standing 1 s at each end, watched
-// at 10 Hz from x = 9 (standing) on: where they are at time t.
+// Someone pacing between the waypoints x = 3 and 9 at 0.5 m/s as the
+// simulated people do: standing 1 s at x = 9 first (their start delay),
+// turning 0.5 m short of each waypoint without standing, so walking
+// 9 -> 3.5, then 3.5 <-> 8.5 (10 s a leg); watched at 10 Hz: where they
+// are at time t.
 DynamicObstacle Pacer(double t) {
-  constexpr double kLeg = 12.0, kStand = 1.0, kPeriod = 2.0 * (kLeg + kStand);
-  double u = std::fmod(t, kPeriod);
-  double x = 9.0, vx = 0.0;
-  if (u < kStand) {
-  } else if ((u -= kStand) < kLeg) {
-    x = 9.0 - 0.5 * u, vx = -0.5;
-  } else if ((u -= kLeg) < kStand) {
-    x = 3.0;
-  } else {
-    u -= kStand;
-    x = 3.0 + 0.5 * u, vx = 0.5;
-  }
-  return Walker(x, 4.0, vx);
+  constexpr double kStand = 1.0, kFirstLeg = 11.0, kLeg = 10.0;
+  double u = t - kStand;
+  if (u < 0.0) return Walker(9.0, 4.0, 0.0);
+  if (u < kFirstLeg) return Walker(9.0 - 0.5 * u, 4.0, -0.5);
+  u = std::fmod(u - kFirstLeg, 2.0 * kLeg);
+  if (u < kLeg) return Walker(3.5 + 0.5 * u, 4.0, 0.5);
+  return Walker(8.5 - 0.5 * (u - kLeg), 4.0, -0.5);
 }
 
 TEST(PeoplePredictionTest, ReplaysWhatTheyDidBefore) {
   PeoplePrediction prediction(6.0, /*remember_turns=*/true, /*replay_history=*/true);
-  // On the way back, first time round (t = 16: from 3 towards 9, at x = 4):
-  // their walk retraced backwards, so 9 s on they are at 8.5, not standing
-  // 6 s on.
+  // On the way back, first time round (t = 16: from 3.5 towards 9, at
+  // x = 5.5): their walk retraced backwards, so 6 s on they are at 8.5,
+  // not standing 6 s on -- and there they turn (0.5 m short of where they
+  // stood when first seen), without the stand, off again towards 3.
   double t = 0.0;
   for (; t < 16.0 - 1e-9; t += 0.1) prediction.Remember({Pacer(t)}, t);
   std::vector<DynamicObstacle> now = {Pacer(t)};
   prediction.Remember(now, t);
-  ASSERT_NEAR(now[0].position.x(), 4.0, 1e-6);
-  EXPECT_NEAR(prediction.Predict(now, 0, 9.0).x(), Pacer(t + 9.0).position.x(), 0.1);
-  // ... and back at 9, where they stood when first seen, off again to 3.
-  EXPECT_NEAR(prediction.Predict(now, 0, 16.0).x(), Pacer(t + 16.0).position.x(), 0.1);
-  // Second time round (t = 34, at x = 5.5 walking to 3): as the first time,
-  // the stand and the turn at 3 included.
-  for (; t < 34.0 - 1e-9; t += 0.1) prediction.Remember({Pacer(t)}, t);
+  ASSERT_NEAR(now[0].position.x(), 5.5, 1e-6);
+  for (double ahead : {3.0, 6.0, 9.0, 12.0}) {
+    EXPECT_NEAR(prediction.Predict(now, 0, ahead).x(), Pacer(t + ahead).position.x(), 0.1)
+        << ahead << " s ahead";
+  }
+  // Second time round (t = 40, at x = 7.5 walking to 9): as the first
+  // time, the turn at 8.5 included.
+  for (; t < 40.0 - 1e-9; t += 0.1) prediction.Remember({Pacer(t)}, t);
   now = {Pacer(t)};
   prediction.Remember(now, t);
+  ASSERT_NEAR(now[0].position.x(), 7.5, 1e-6);
   for (double ahead : {2.0, 4.0, 5.0, 8.0}) {
     EXPECT_NEAR(prediction.Predict(now, 0, ahead).x(), Pacer(t + ahead).position.x(), 0.1)
         << ahead << " s ahead";

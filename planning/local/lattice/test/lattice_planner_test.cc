@@ -170,6 +170,45 @@ TEST(LatticePlannerTest, TimesADoorSomeonePacesThrough) {
   EXPECT_LT(ThroughAPacedDoor(blind->get()).min_person_m, d.min_person_m);
 }
 
+// Idle in a switch (Observe, while another planner drives), the lattice
+// records the people's walks as when driving: handed the robot (TakeOver)
+// it commands what one that planned all along commands.
+TEST(LatticePlannerTest, WatchingWhileIdleRemembersAsDriving) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(120, 80, 0.1, true);
+  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {6.0, 1.0, 1.57}, {6.0, 7.0, 0.0});
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  // Someone pacing the room's length at y = 4, across the robot's way.
+  DynamicObstacle person;
+  person.position = Vec2(2.0, 4.0);
+  person.velocity = Vec2(0.8, 0.0);
+  scene->obstacles = {person};
+  std::unique_ptr<LocalPlanner> driving = MakeLattice();
+  std::unique_ptr<LocalPlanner> watching = MakeLattice();
+  std::unique_ptr<LocalPlanner> fresh = MakeLattice();
+  // The robot stands while the person walks to the far wall and back
+  // twice (what the lattice commands meanwhile is not sent).
+  for (int step = 0; step < 400; ++step) {
+    ASSERT_TRUE(driving->Plan(scene->Input()).ok());
+    watching->Observe(scene->Input());
+    scene->Step(Twist{0.0, 0.0}, 0.1);
+  }
+  watching->TakeOver();
+  absl::StatusOr<LocalPlanResult> a = driving->Plan(scene->Input());
+  absl::StatusOr<LocalPlanResult> b = watching->Plan(scene->Input());
+  absl::StatusOr<LocalPlanResult> c = fresh->Plan(scene->Input());
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  EXPECT_EQ(a->command.v, b->command.v);
+  EXPECT_EQ(a->command.w, b->command.w);
+  ASSERT_EQ(a->trajectory.size(), b->trajectory.size());
+  // One that saw nothing before plans another way (it does not know where
+  // the person turns).
+  bool same = a->trajectory.size() == c->trajectory.size();
+  for (size_t i = 0; same && i < a->trajectory.size(); ++i) {
+    same = Distance(a->trajectory[i], c->trajectory[i]) < 1e-9;
+  }
+  EXPECT_FALSE(same);
+}
+
 TEST(LatticePlannerTest, SameInputSameCommandAndCopiesAgree) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
   absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
