@@ -97,9 +97,22 @@ cc_proto_library(
     deps = [":sweep_spec_proto"],
 )
 
+# The revision the binaries are built from (tools/workspace_status.sh).
+genrule(
+    name = "build_revision",
+    outs = ["build_revision.inc"],
+    cmd = "awk '/^STABLE_GIT_COMMIT / {c = $$2} /^STABLE_GIT_DIRTY / {d = $$2} " +
+          "END {printf \"constexpr char kBuildCommit[] = \\\"%s\\\";\\nconstexpr bool kBuildDirty = %s;\\n\", " +
+          "c ? c : \"unknown\", d == 1 ? \"true\" : \"false\"}' bazel-out/stable-status.txt > $@",
+    stamp = 1,
+)
+
 cc_library(
     name = "git_revision",
-    srcs = ["git_revision.cc"],
+    srcs = [
+        "git_revision.cc",
+        ":build_revision",
+    ],
     hdrs = ["git_revision.h"],
 )
 

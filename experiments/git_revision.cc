@@ -6,7 +6,12 @@
 
 namespace aio {
 
-std::string GitRevision() {
+namespace {
+
+#include "experiments/build_revision.inc"
+
+// The checkout's revision, as GitRevision() writes it, or "unknown".
+std::string CheckoutRevision() {
   const char* ws = std::getenv("BUILD_WORKSPACE_DIRECTORY");
   const std::string dir = ws ? ws : ".";
   const std::string cmd = "git -C '" + dir + "' rev-parse HEAD 2>/dev/null; git -C '" +
@@ -21,6 +26,17 @@ std::string GitRevision() {
   std::string rev = out.substr(0, nl);
   if (out.size() > nl + 1) rev += " (with uncommitted changes)";
   return rev;
+}
+
+}  // namespace
+
+std::string GitRevision() {
+  std::string built = kBuildCommit;
+  if (kBuildDirty) built += " (with uncommitted changes)";
+  const std::string checkout = CheckoutRevision();
+  if (built == "unknown") return checkout;
+  if (checkout == built || checkout == "unknown") return built;
+  return built + " (run from a checkout at " + checkout + ")";
 }
 
 }  // namespace aio

@@ -1,8 +1,11 @@
 #pragma once
-// The git revision of the workspace a binary runs from (under `bazel run`,
-// BUILD_WORKSPACE_DIRECTORY; else the current directory), with
-// " (with uncommitted changes)" when the tree is dirty, or "unknown". Written
-// into every results folder so a result names the code that made it.
+// The git revision a binary was built from (stamped at build time by
+// tools/workspace_status.sh), with " (with uncommitted changes)" when its
+// tree was dirty; when the workspace it runs from (under `bazel run`,
+// BUILD_WORKSPACE_DIRECTORY; else the current directory) is at another
+// revision -- a copy of the binary run after later commits -- that one
+// follows: "<built> (run from a checkout at <revision>)". Written into
+// every results folder so a result names the code that made it.
 
 #include <string>
 
