@@ -127,3 +127,17 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_test(
+    name = "switching_planner_test",
+    srcs = ["test/switching_planner_test.cc"],
+    deps = [
+        ":switch",
+        "//planning/local:local_planner_registry",
+        "//planning/local/lattice:lattice_planner",
+        "//planning/local/straight_line:straight_line_planner",
+        "//planning/local/test_support:planner_scene",
+        "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)
