@@ -94,7 +94,10 @@ double PeoplePrediction::WallAhead(const Vec2& from, const Vec2& heading, double
 }
 
 PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObstacle>& people,
-                                                  size_t index) const {
+                                                  size_t index, bool* foreseen) const {
+  bool known = false;
+  if (foreseen == nullptr) foreseen = &known;
+  *foreseen = false;
   const DynamicObstacle& p = people[index];
   double speed = p.velocity.norm();
   const std::vector<Vec2>& seen = turns(index);
@@ -117,7 +120,10 @@ PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObsta
   // they walked here before. Someone slow anywhere else is not replayed.
   if (replay_history_ && index < memory_.size() && speed >= kWalkingMps) {
     Track replayed = Replay(p, memory_[index], speed, heading);
-    if (!replayed.empty()) return replayed;
+    if (!replayed.empty()) {
+      *foreseen = true;
+      return replayed;
+    }
   }
   Track track = {{0.0, p.position}};
   if (speed < kWalkingMps) {  // standing or slow: velocity held for hold_s
@@ -139,6 +145,7 @@ PeoplePrediction::Track PeoplePrediction::Predict(const std::vector<DynamicObsta
       const double lateral = std::abs(d.x() * heading.y() - d.y() * heading.x());
       if (along > min_along && lateral < kOnLineM) next = std::min(next, along);
     }
+    if (bounce == 0 && std::isfinite(next)) *foreseen = true;
     next = std::min(next, WallAhead(at, heading, p.radius, hold_s_ * speed));
     if (!std::isfinite(next)) {  // nothing ahead: on for hold_s, then stand
       track.push_back({time + hold_s_, at + hold_s_ * speed * heading});

@@ -56,8 +56,12 @@ class PeoplePrediction {
   // walks (replay_history); `time_s` is the simulation time, increasing.
   void Remember(const std::vector<DynamicObstacle>& people, double time_s);
 
-  // Person `index` of `people`'s predicted walk.
-  Track Predict(const std::vector<DynamicObstacle>& people, size_t index) const;
+  // Person `index` of `people`'s predicted walk; `foreseen` (optional):
+  // whether it comes from what they did before (a replay, or one of their
+  // turning points ahead of them), not from their velocity and the walls
+  // alone.
+  Track Predict(const std::vector<DynamicObstacle>& people, size_t index,
+                bool* foreseen = nullptr) const;
   // Where on `track` they are `t` s from now.
   static Vec2 At(const Track& track, double t);
   // Where person `index` of `people` is predicted `t` s from now.

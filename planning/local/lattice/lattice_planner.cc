@@ -18,6 +18,8 @@ namespace {
 constexpr int kMaxRouteSide = 500;
 // People slower than this block the route grid (the heuristic) as walls.
 constexpr double kStandingMps = 0.1;
+// People this fast are walking (PeoplePrediction's threshold).
+constexpr double kWalkingMps = 0.25;
 
 double Sq(double x) { return x * x; }
 
@@ -76,6 +78,8 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.reverse_weight() >= 0.0, "reverse_weight", c.reverse_weight(),
                        ">= 0"),
+      CheckConfigField(kName, c.unforeseen_turn_weight() >= 0.0, "unforeseen_turn_weight",
+                       c.unforeseen_turn_weight(), ">= 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -229,14 +233,15 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
       const int q = near[n];
       const double gap =
           std::hypot(x - at[q].x(), y - at[q].y()) - people_[q].radius - robot().radius_m;
-      if (gap < margin && gap < last_gap[n] - 1e-9) {
+      if (!people_[q].doubt && gap < margin && gap < last_gap[n] - 1e-9) {
         if (!escaping) return false;
         cost += config_.escape_weight() * h * (1.0 + (margin - gap) / 0.1);
       }
       last_gap[n] = gap;
       const double depth = margin + band - gap;
       if (depth > 0.0) {
-        cost += config_.person_weight() * h * Sq(std::min(1.0, depth / band));
+        cost += people_[q].weight * config_.person_weight() * h *
+                Sq(std::min(1.0, depth / band));
       }
     }
     if (std::hypot(x - target_.x(), y - target_.y()) <= config_.target_radius_m()) {
@@ -403,14 +408,26 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
     }
   }
   people_.clear();
-  for (int q : kept) people_.push_back({all[q].radius, all[q].velocity.norm()});
-  const int samples = steps * substeps + 1;
-  predicted_.resize(static_cast<size_t>(samples) * kept.size());
   prediction_.SetMap(&costmap);
-  for (size_t n = 0; n < kept.size(); ++n) {
-    const PeoplePrediction::Track track = prediction_.Predict(all, kept[n]);
+  std::vector<PeoplePrediction::Track> tracks;
+  for (int q : kept) {
+    bool foreseen = false;
+    tracks.push_back(prediction_.Predict(all, q, &foreseen));
+    people_.push_back({all[q].radius, all[q].velocity.norm()});
+    // Walking, their turn not foreseen: they may walk back from now on.
+    const double speed = all[q].velocity.norm();
+    if (config_.unforeseen_turn_weight() > 0.0 && !foreseen && speed >= kWalkingMps) {
+      const double hold = config_.prediction_s();
+      tracks.push_back({{0.0, all[q].position}, {hold, all[q].position - hold * all[q].velocity}});
+      people_.push_back({all[q].radius, speed, config_.unforeseen_turn_weight(), /*doubt=*/true});
+    }
+  }
+  const int samples = steps * substeps + 1;
+  const size_t count = people_.size();
+  predicted_.resize(static_cast<size_t>(samples) * count);
+  for (size_t n = 0; n < count; ++n) {
     for (int s = 0; s < samples; ++s) {
-      predicted_[s * kept.size() + n] = PeoplePrediction::At(track, s * h);
+      predicted_[s * count + n] = PeoplePrediction::At(tracks[n], s * h);
     }
   }
 

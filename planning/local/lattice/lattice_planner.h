@@ -77,6 +77,8 @@ class LatticePlanner : public LocalPlanner {
   struct Person {
     double radius;
     double speed;
+    double weight = 1.0;  // of the band's cost
+    bool doubt = false;   // a second guess at where they go: never a limit
   };
 
   LatticePlanner(std::string name, const RobotModel& robot,

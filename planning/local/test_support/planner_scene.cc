@@ -154,6 +154,14 @@ Path2 StraightPath(const Pose2& from, const Pose2& to, double spacing_m) {
   return path;
 }
 
+bool SameTrajectory(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (Distance(a[i], b[i]) >= 1e-9) return false;
+  }
+  return true;
+}
+
 LocalPlanInput PlannerScene::Input() const {
   LocalPlanInput input;
   input.time_s = time_s;

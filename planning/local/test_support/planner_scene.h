@@ -39,6 +39,9 @@ Pose2 IntegrateUnicycle(const Pose2& pose, const Twist& twist, double dt_s);
 // along the line.
 Path2 StraightPath(const Pose2& from, const Pose2& to, double spacing_m);
 
+// Whether two planned trajectories are the same poses (within 1e-9 m).
+bool SameTrajectory(const std::vector<Pose2>& a, const std::vector<Pose2>& b);
+
 struct PlannerScene {
   OccupancyGrid grid;
   std::optional<Costmap> costmap;

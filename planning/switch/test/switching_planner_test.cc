@@ -71,16 +71,9 @@ TEST(SwitchingPlannerTest, IdleCandidatesWatchTheScene) {
   ASSERT_TRUE(watched.ok() && blind.ok());
   EXPECT_EQ(result->command.v, watched->command.v);
   EXPECT_EQ(result->command.w, watched->command.w);
-  ASSERT_EQ(result->trajectory.size(), watched->trajectory.size());
-  for (size_t i = 0; i < result->trajectory.size(); ++i) {
-    EXPECT_NEAR(Distance(result->trajectory[i], watched->trajectory[i]), 0.0, 1e-12) << i;
-  }
+  EXPECT_TRUE(test_support::SameTrajectory(result->trajectory, watched->trajectory));
   // Without the watching it would have planned as one that saw nothing.
-  bool same = blind->trajectory.size() == result->trajectory.size();
-  for (size_t i = 0; same && i < blind->trajectory.size(); ++i) {
-    same = Distance(blind->trajectory[i], result->trajectory[i]) < 1e-9;
-  }
-  EXPECT_FALSE(same);
+  EXPECT_FALSE(test_support::SameTrajectory(result->trajectory, blind->trajectory));
 }
 
 }  // namespace

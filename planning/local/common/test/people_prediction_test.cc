@@ -79,6 +79,9 @@ TEST(PeoplePredictionTest, TurnsWhereTheyStartedAndAtWalls) {
   // radius) 3 s on, then walks back.
   std::vector<DynamicObstacle> people = {Walker(7.0, 4.0, 0.5)};
   EXPECT_NEAR(prediction.Predict(people, 0, 3.0).x(), 8.5, 1e-9);
+  bool foreseen = false;
+  prediction.Predict(people, 0, &foreseen);
+  EXPECT_TRUE(foreseen);  // a turn of theirs ahead
   EXPECT_NEAR(prediction.Predict(people, 0, 6.0).x(), 7.0, 1e-9);
 
   // A 10 m room (0.1 m cells, walls on the border): someone walking at
@@ -134,6 +137,9 @@ TEST(PeoplePredictionTest, ReplaysWhatTheyDidBefore) {
     EXPECT_NEAR(prediction.Predict(now, 0, ahead).x(), Pacer(t + ahead).position.x(), 0.1)
         << ahead << " s ahead";
   }
+  bool foreseen = false;
+  prediction.Predict(now, 0, &foreseen);
+  EXPECT_TRUE(foreseen);  // replayed
   // Second time round (t = 40, at x = 7.5 walking to 9): as the first
   // time, the turn at 8.5 included.
   for (; t < 40.0 - 1e-9; t += 0.1) prediction.Remember({Pacer(t)}, t);
@@ -156,6 +162,9 @@ TEST(PeoplePredictionTest, WithoutMemoryVelocityIsHeld) {
   prediction.Remember({Walker(9.0, 4.0, -0.5)}, 0.8);
   EXPECT_TRUE(prediction.turns(0).empty());
   EXPECT_NEAR(prediction.Predict({Walker(7.0, 4.0, 0.5)}, 0, 8.0).x(), 8.5, 1e-9);
+  bool foreseen = true;
+  prediction.Predict({Walker(7.0, 4.0, 0.5)}, 0, &foreseen);
+  EXPECT_FALSE(foreseen);  // their velocity alone
 }
 
 }  // namespace

@@ -170,18 +170,27 @@ TEST(LatticePlannerTest, TimesADoorSomeonePacesThrough) {
   EXPECT_LT(ThroughAPacedDoor(blind->get()).min_person_m, d.min_person_m);
 }
 
+// An empty walled room of width x height 0.1 m cells with one person.
+absl::StatusOr<PlannerScene> RoomWithAPerson(int width, int height, const Pose2& start,
+                                             const Pose2& goal, const Vec2& at, const Vec2& velocity) {
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(test_support::MakeEmptyGrid(width, height, 0.1, true), start, goal);
+  if (!scene.ok()) return scene;
+  DynamicObstacle person;
+  person.position = at;
+  person.velocity = velocity;
+  scene->obstacles = {person};
+  return scene;
+}
+
 // Idle in a switch (Observe, while another planner drives), the lattice
 // records the people's walks as when driving: handed the robot (TakeOver)
 // it commands what one that planned all along commands.
 TEST(LatticePlannerTest, WatchingWhileIdleRemembersAsDriving) {
-  OccupancyGrid grid = test_support::MakeEmptyGrid(120, 80, 0.1, true);
-  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {6.0, 1.0, 1.57}, {6.0, 7.0, 0.0});
-  ASSERT_TRUE(scene.ok()) << scene.status();
   // Someone pacing the room's length at y = 4, across the robot's way.
-  DynamicObstacle person;
-  person.position = Vec2(2.0, 4.0);
-  person.velocity = Vec2(0.8, 0.0);
-  scene->obstacles = {person};
+  absl::StatusOr<PlannerScene> scene =
+      RoomWithAPerson(120, 80, {6.0, 1.0, 1.57}, {6.0, 7.0, 0.0}, Vec2(2.0, 4.0), Vec2(0.8, 0.0));
+  ASSERT_TRUE(scene.ok()) << scene.status();
   std::unique_ptr<LocalPlanner> driving = MakeLattice();
   std::unique_ptr<LocalPlanner> watching = MakeLattice();
   std::unique_ptr<LocalPlanner> fresh = MakeLattice();
@@ -199,24 +208,16 @@ TEST(LatticePlannerTest, WatchingWhileIdleRemembersAsDriving) {
   ASSERT_TRUE(a.ok() && b.ok() && c.ok());
   EXPECT_EQ(a->command.v, b->command.v);
   EXPECT_EQ(a->command.w, b->command.w);
-  ASSERT_EQ(a->trajectory.size(), b->trajectory.size());
+  EXPECT_TRUE(test_support::SameTrajectory(a->trajectory, b->trajectory));
   // One that saw nothing before plans another way (it does not know where
   // the person turns).
-  bool same = a->trajectory.size() == c->trajectory.size();
-  for (size_t i = 0; same && i < a->trajectory.size(); ++i) {
-    same = Distance(a->trajectory[i], c->trajectory[i]) < 1e-9;
-  }
-  EXPECT_FALSE(same);
+  EXPECT_FALSE(test_support::SameTrajectory(a->trajectory, c->trajectory));
 }
 
 TEST(LatticePlannerTest, SameInputSameCommandAndCopiesAgree) {
-  OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
-  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
+  absl::StatusOr<PlannerScene> scene =
+      RoomWithAPerson(100, 60, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0}, Vec2(4.0, 1.0), Vec2(0.0, 0.6));
   ASSERT_TRUE(scene.ok()) << scene.status();
-  DynamicObstacle person;
-  person.position = Vec2(4.0, 1.0);
-  person.velocity = Vec2(0.0, 0.6);
-  scene->obstacles = {person};
   std::unique_ptr<LocalPlanner> a = MakeLattice();
   std::unique_ptr<LocalPlanner> b = a->Clone();
   absl::StatusOr<LocalPlanResult> ra = a->Plan(scene->Input());
