@@ -7,9 +7,8 @@
 namespace aio {
 namespace {
 
-// A person walking at least this fast has a heading; one whose heading
-// turns by more than kTurnCos from the last has turned back there.
-constexpr double kWalkingMps = 0.25;
+// A walking person (kWalkingMps) whose heading turns by more than
+// kTurnCos from the last has turned back there.
 constexpr double kTurnCos = -0.5;
 // A turning point is on a person's line ahead when within this of it.
 constexpr double kOnLineM = 0.5;

@@ -42,6 +42,9 @@ class PeoplePrediction {
   // Where a person will be: (time from now, place) corners of a piecewise
   // linear walk, the first at time 0; they stand at the last.
   using Track = std::vector<std::pair<double, Vec2>>;
+  // People at least this fast are walking (have a heading); slower, they
+  // stand or are held up.
+  static constexpr double kWalkingMps = 0.25;
 
   PeoplePrediction(double hold_s, bool remember_turns, bool replay_history = false)
       : hold_s_(hold_s), remember_turns_(remember_turns), replay_history_(replay_history) {}

@@ -18,8 +18,6 @@ namespace {
 constexpr int kMaxRouteSide = 500;
 // People slower than this block the route grid (the heuristic) as walls.
 constexpr double kStandingMps = 0.1;
-// People this fast are walking (PeoplePrediction's threshold).
-constexpr double kWalkingMps = 0.25;
 
 double Sq(double x) { return x * x; }
 
@@ -409,14 +407,16 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   }
   people_.clear();
   prediction_.SetMap(&costmap);
-  std::vector<PeoplePrediction::Track> tracks;
+  std::vector<PeoplePrediction::Track>& tracks = tracks_;
+  tracks.clear();
   for (int q : kept) {
     bool foreseen = false;
     tracks.push_back(prediction_.Predict(all, q, &foreseen));
-    people_.push_back({all[q].radius, all[q].velocity.norm()});
-    // Walking, their turn not foreseen: they may walk back from now on.
     const double speed = all[q].velocity.norm();
-    if (config_.unforeseen_turn_weight() > 0.0 && !foreseen && speed >= kWalkingMps) {
+    people_.push_back({all[q].radius, speed});
+    // Walking, their turn not foreseen: they may walk back from now on.
+    if (config_.unforeseen_turn_weight() > 0.0 && !foreseen &&
+        speed >= PeoplePrediction::kWalkingMps) {
       const double hold = config_.prediction_s();
       tracks.push_back({{0.0, all[q].position}, {hold, all[q].position - hold * all[q].velocity}});
       people_.push_back({all[q].radius, speed, config_.unforeseen_turn_weight(), /*doubt=*/true});

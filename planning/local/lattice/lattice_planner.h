@@ -126,6 +126,7 @@ class LatticePlanner : public LocalPlanner {
   // Scratch of one call (kept to reuse the memory).
   Vec2 target_ = Vec2::Zero();
   std::vector<Person> people_;
+  std::vector<PeoplePrediction::Track> tracks_;  // people_'s predicted walks
   struct Standing {
     Vec2 at;
     double radius;
