@@ -21,6 +21,19 @@ constexpr double kStandingMps = 0.1;
 
 double Sq(double x) { return x * x; }
 
+// cos and sin of a small angle (|a| <= 0.25: to double precision) by their
+// series, else by libm.
+void CosSin(double a, double* c, double* s) {
+  if (std::abs(a) > 0.25) {
+    *c = std::cos(a);
+    *s = std::sin(a);
+    return;
+  }
+  const double a2 = a * a;
+  *s = a * (1 - a2 / 6 * (1 - a2 / 20 * (1 - a2 / 42 * (1 - a2 / 72 * (1 - a2 / 110)))));
+  *c = 1 - a2 / 2 * (1 - a2 / 12 * (1 - a2 / 30 * (1 - a2 / 56 * (1 - a2 / 90 * (1 - a2 / 132)))));
+}
+
 double Approach(double value, double target, double max_step) {
   return value + std::clamp(target - value, -max_step, max_step);
 }
@@ -194,63 +207,88 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
   const size_t num_people = people_.size();
   double x = from.x, y = from.y, theta = from.theta, v = from.v, w = from.w;
   double cost = 0.0;
-  double last_wall = costmap.DistanceAt(x, y);
-  // Each near person's gap at the start (at sample k * substeps).
-  std::vector<double>& last_gap = gap_scratch_;
+  double last_wall = from.wall;
+  // DistanceAt is sqrt(2)-Lipschitz (bilinear over an exact distance
+  // field) and the speed moves monotonically from v to v_cmd: when the
+  // step cannot bring the robot within the wall band, no substep needs it.
+  // Until the robot has gone wall_slack (m) from where the distance was
+  // last looked up, it cannot be within the wall band.
+  const double wall_band = wall_hard + config_.wall_clearance_m();
+  double wall_slack = (from.wall - wall_band) / std::sqrt(2.0);
+  double gone = 0.0;
+  const double target_r2 = Sq(config_.target_radius_m());
+  // Each near person's squared distance at the start (sample k * substeps);
+  // the gaps (distance less both radii) only where they can matter.
+  std::vector<double>& last_d2 = gap_scratch_;
   const int sample0 = from.k * substeps;
   const size_t count = near.size();
-  last_gap.resize(count);
+  last_d2.resize(count);
   for (size_t n = 0; n < count; ++n) {
-    const int q = near[n];
-    last_gap[n] = std::hypot(x - predicted_[sample0 * num_people + q].x(),
-                             y - predicted_[sample0 * num_people + q].y()) -
-                  people_[q].radius - robot().radius_m;
+    const Vec2& p = predicted_[sample0 * num_people + near[n]];
+    last_d2[n] = Sq(x - p.x()) + Sq(y - p.y());
   }
+  const double growth_cap = config_.person_clearance_m();
+  // The heading's cos and sin, turned on by each substep's half turns (to
+  // its middle, where the step is taken, and on to its end).
+  double cos_theta = std::cos(theta), sin_theta = std::sin(theta);
   for (int s = 1; s <= substeps; ++s) {
     v = Approach(v, v_cmd, robot().acc_lin_mps2 * h);
     w = Approach(w, w_cmd, robot().acc_ang_radps2 * h);
-    const double mid = theta + 0.5 * w * h;
-    x += v * h * std::cos(mid);
-    y += v * h * std::sin(mid);
+    double c, sn;
+    CosSin(0.5 * w * h, &c, &sn);
+    const double cos_mid = cos_theta * c - sin_theta * sn;
+    const double sin_mid = sin_theta * c + cos_theta * sn;
+    x += v * h * cos_mid;
+    y += v * h * sin_mid;
+    cos_theta = cos_mid * c - sin_mid * sn;
+    sin_theta = sin_mid * c + cos_mid * sn;
     theta = WrapAngle(theta + w * h);
     const double t = (sample0 + s) * h;
-    const double wall = costmap.DistanceAt(x, y);
-    if (wall < wall_hard && wall < last_wall - 1e-9) return false;
-    last_wall = wall;
     cost += h * (1.0 + (v < 0.0 ? config_.reverse_weight() : 0.0));
-    const double wall_depth = wall_hard + config_.wall_clearance_m() - wall;
-    if (wall_depth > 0.0) {
-      cost += config_.wall_weight() * h * Sq(std::min(1.0, wall_depth / config_.wall_clearance_m()));
+    gone += std::abs(v) * h;
+    if (gone >= wall_slack || s == substeps) {
+      const double wall = costmap.DistanceAt(x, y);
+      if (wall < wall_hard && wall < last_wall - 1e-9) return false;
+      last_wall = wall;
+      const double wall_depth = wall_band - wall;
+      if (wall_depth > 0.0) {
+        cost += config_.wall_weight() * h *
+                Sq(std::min(1.0, wall_depth / config_.wall_clearance_m()));
+      }
+      wall_slack = -wall_depth / std::sqrt(2.0);
+      gone = 0.0;
     }
     const double band = config_.person_clearance_m() + config_.clearance_growth_mps() * t;
     const double margin =
-        config_.person_margin_m() +
-        std::min(config_.margin_growth_mps() * t, config_.person_clearance_m());
+        config_.person_margin_m() + std::min(config_.margin_growth_mps() * t, growth_cap);
     const Vec2* at = predicted_.data() + (sample0 + s) * num_people;
     for (size_t n = 0; n < count; ++n) {
       const int q = near[n];
-      const double gap =
-          std::hypot(x - at[q].x(), y - at[q].y()) - people_[q].radius - robot().radius_m;
-      if (!people_[q].doubt && gap < margin && gap < last_gap[n] - 1e-9) {
+      const double d2 = Sq(x - at[q].x()) + Sq(y - at[q].y());
+      const double radii = people_[q].radius + robot().radius_m;
+      const double prev_d2 = last_d2[n];
+      last_d2[n] = d2;
+      // Beyond the band: neither a limit nor a cost.
+      if (d2 >= Sq(radii + margin + band)) continue;
+      const double gap = std::sqrt(d2) - radii;
+      if (!people_[q].doubt && gap < margin && gap < std::sqrt(prev_d2) - radii - 1e-9) {
         if (!escaping) return false;
         cost += config_.escape_weight() * h * (1.0 + (margin - gap) / 0.1);
       }
-      last_gap[n] = gap;
       const double depth = margin + band - gap;
       if (depth > 0.0) {
         cost += people_[q].weight * config_.person_weight() * h *
                 Sq(std::min(1.0, depth / band));
       }
     }
-    if (std::hypot(x - target_.x(), y - target_.y()) <= config_.target_radius_m()) {
-      to->terminal = true;
-    }
+    if (Sq(x - target_.x()) + Sq(y - target_.y()) <= target_r2) to->terminal = true;
   }
   to->x = x;
   to->y = y;
   to->theta = theta;
   to->v = v;
   to->w = w;
+  to->wall = last_wall;
   to->g = from.g + cost;
   to->k = from.k + 1;
   to->v_cmd = static_cast<float>(v_cmd);
@@ -286,7 +324,7 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap, cons
   };
   nodes_.clear();
   Node root{input.pose.x, input.pose.y, input.pose.theta, input.velocity.v, input.velocity.w,
-            0.0, 0.0, 0, -1, 0.0f, 0.0f, false};
+            costmap.DistanceAt(input.pose.x, input.pose.y), 0.0, 0.0, 0, -1, 0.0f, 0.0f, false};
   root.f = config_.heuristic_weight() * Heuristic(root.x, root.y);
   nodes_.push_back(root);
   absl::flat_hash_map<uint64_t, double> best_g;

@@ -67,6 +67,7 @@ class LatticePlanner : public LocalPlanner {
  private:
   struct Node {
     double x, y, theta, v, w;  // state at the end of the step
+    double wall;               // Costmap::DistanceAt there
     double g;                  // cost so far (s)
     double f;                  // g + heuristic
     int k;                     // steps from now
@@ -137,7 +138,7 @@ class LatticePlanner : public LocalPlanner {
   int route_w_ = 0, route_h_ = 0;
   std::vector<float> route_;     // metres to the target; < 0: unreachable
   std::vector<Node> nodes_;
-  mutable std::vector<double> gap_scratch_;  // Simulate's, per near person
+  mutable std::vector<double> gap_scratch_;  // Simulate's, per near person (squared distance)
   // The last call's command (for switch_weight), none after Reset().
   bool has_last_command_ = false;
   bool escaping_ = false;  // the last call's search had margins as costs
