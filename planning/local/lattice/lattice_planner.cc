@@ -91,6 +91,13 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.unforeseen_turn_weight() >= 0.0, "unforeseen_turn_weight",
                        c.unforeseen_turn_weight(), ">= 0"),
+      CheckConfigField(kName, c.nudge_after_s() >= 0.0, "nudge_after_s", c.nudge_after_s(),
+                       ">= 0"),
+      CheckConfigField(kName, c.nudge_margin_m() >= 0.0, "nudge_margin_m", c.nudge_margin_m(),
+                       ">= 0"),
+      CheckConfigField(kName, c.nudge_move_m() > 0.0, "nudge_move_m", c.nudge_move_m(), "> 0"),
+      CheckConfigField(kName, c.nudge_speed_mps() >= 0.0, "nudge_speed_mps", c.nudge_speed_mps(),
+                       ">= 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -259,11 +266,11 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
       gone = 0.0;
     }
     const double band = config_.person_clearance_m() + config_.clearance_growth_mps() * t;
-    const double margin =
-        config_.person_margin_m() + std::min(config_.margin_growth_mps() * t, growth_cap);
+    const double growth = std::min(config_.margin_growth_mps() * t, growth_cap);
     const Vec2* at = predicted_.data() + (sample0 + s) * num_people;
     for (size_t n = 0; n < count; ++n) {
       const int q = near[n];
+      const double margin = people_[q].margin + growth;
       const double d2 = Sq(x - at[q].x()) + Sq(y - at[q].y());
       const double radii = people_[q].radius + robot().radius_m;
       const double prev_d2 = last_d2[n];
@@ -391,12 +398,14 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap, cons
       open.push({child.f, order++, static_cast<int>(nodes_.size()) - 1});
     }
   }
-  // Out of budget, or every way ends short: the most promising state found.
+  // Out of budget, or every way ends short: the most promising state found
+  // (held up: the one nearest the target, the way left the least).
   if (best < 0) {
     double best_f = std::numeric_limits<double>::infinity();
     for (size_t i = 1; i < nodes_.size(); ++i) {
-      if (nodes_[i].f < best_f) {
-        best_f = nodes_[i].f;
+      const double f = nudging_ ? nodes_[i].f - nodes_[i].g : nodes_[i].f;
+      if (f < best_f) {
+        best_f = f;
         best = static_cast<int>(i);
       }
     }
@@ -443,6 +452,14 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
       kept.push_back(static_cast<int>(q));
     }
   }
+  // Held up: not nudge_move_m on from where the robot was nudge_after_s ago.
+  if (!held_up_ || (robot_at - held_up_->at).norm() >= config_.nudge_move_m() ||
+      input.time_s < held_up_->since_s) {
+    held_up_ = HeldUp{robot_at, input.time_s};
+  }
+  nudging_ = config_.nudge_after_s() > 0.0 &&
+             input.time_s - held_up_->since_s >= config_.nudge_after_s();
+  const bool nudging = nudging_;
   people_.clear();
   prediction_.SetMap(&costmap);
   std::vector<PeoplePrediction::Track>& tracks = tracks_;
@@ -451,13 +468,19 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
     bool foreseen = false;
     tracks.push_back(prediction_.Predict(all, q, &foreseen));
     const double speed = all[q].velocity.norm();
-    people_.push_back({all[q].radius, speed});
+    // Standing for the robot: taken to stand on (not to walk as before).
+    const bool nudged = nudging && speed < config_.nudge_speed_mps();
+    if (nudged) tracks.back() = {{0.0, all[q].position}};
+    people_.push_back({all[q].radius, speed,
+                       nudged ? config_.nudge_margin_m() : config_.person_margin_m(),
+                       nudged ? 0.0 : 1.0});
     // Walking, their turn not foreseen: they may walk back from now on.
     if (config_.unforeseen_turn_weight() > 0.0 && !foreseen &&
         speed >= PeoplePrediction::kWalkingMps) {
       const double hold = config_.prediction_s();
       tracks.push_back({{0.0, all[q].position}, {hold, all[q].position - hold * all[q].velocity}});
-      people_.push_back({all[q].radius, speed, config_.unforeseen_turn_weight(), /*doubt=*/true});
+      people_.push_back({all[q].radius, speed, config_.person_margin_m(),
+                         config_.unforeseen_turn_weight(), /*doubt=*/true});
     }
   }
   const int samples = steps * substeps + 1;

@@ -21,11 +21,13 @@
 // and when its budget runs out before it finds a way, drives the last
 // call's way if that still holds (follow_last_plan). When every way runs
 // into a margin within the horizon (escape_dead_ends), or every command
-// does now, the search runs again with the margins as costs. Idle in a
-// switch it keeps watching the people (Observe).
+// does now, the search runs again with the margins as costs. Held up
+// (nudge_after_s), it comes closer to people standing still, who may have
+// stopped for it. Idle in a switch it keeps watching the people (Observe).
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -53,6 +55,7 @@ class LatticePlanner : public LocalPlanner {
   void TakeOver() override {
     has_last_command_ = false;
     last_plan_.clear();
+    held_up_.reset();
   }
   void Observe(const LocalPlanInput& input) override {
     prediction_.Remember(*input.obstacles, input.time_s);
@@ -78,6 +81,7 @@ class LatticePlanner : public LocalPlanner {
   struct Person {
     double radius;
     double speed;
+    double margin;        // person_margin_m, or nudge_margin_m when nudging
     double weight = 1.0;  // of the band's cost
     bool doubt = false;   // a second guess at where they go: never a limit
   };
@@ -147,6 +151,14 @@ class LatticePlanner : public LocalPlanner {
   // horizon with the margins as limits; empty otherwise.
   std::vector<std::pair<float, float>> last_plan_;
   double last_plan_s_ = 0.0;  // when its first step began
+  // Where and when the robot last got nudge_move_m on (nudge_after_s);
+  // none after Reset() or TakeOver().
+  struct HeldUp {
+    Vec2 at;
+    double since_s;
+  };
+  std::optional<HeldUp> held_up_;
+  bool nudging_ = false;  // this call: held up for nudge_after_s
 };
 
 }  // namespace aio

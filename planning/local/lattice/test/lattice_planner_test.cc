@@ -1,6 +1,7 @@
 // LatticePlanner (planners { lattice {} }): reaches its goal, keeps clear
 // of people who walk across or up behind it by timing its way round where
-// they will be, passes a door twice its width, and is deterministic.
+// they will be, passes a door twice its width, comes closer to someone
+// standing in its way when held up (nudge_after_s), and is deterministic.
 
 #include "planning/local/lattice/lattice_planner.h"
 
@@ -130,6 +131,34 @@ TEST(LatticePlannerTest, GoesRoundSomeoneStandingWithoutWeaving) {
   EXPECT_LT(d.goal_distance_m, 0.3);
   EXPECT_GT(d.min_person_m, 0.06);
   EXPECT_LT(d.turned_rad / d.driven_m, 1.0) << d.turned_rad << " rad over " << d.driven_m << " m";
+}
+
+// Someone standing in the middle of a 1.6 m corridor, with no room to
+// pass them: the robot keeps person_margin_m from them; held up
+// (nudge_after_s), it comes closer -- to nudge_margin_m, never nearer --
+// as to someone who stopped for it and would step aside.
+double NearestToSomeoneStandingInACorridor(const planning::LatticeConfig& config) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(160, 44, 0.1, true);
+  test_support::AddBox(0.0, 0.0, 16.0, 1.0, &grid);
+  test_support::AddBox(0.0, 2.6, 16.0, 4.4, &grid);
+  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {3.0, 1.8, 0.0}, {12.0, 1.8, 0.0});
+  EXPECT_TRUE(scene.ok()) << scene.status();
+  if (!scene.ok()) return 0.0;
+  DynamicObstacle person;
+  person.position = Vec2(6.0, 1.8);
+  scene->obstacles = {person};
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice(config);
+  return DriveToGoal(lattice.get(), &*scene, 200).min_person_m;
+}
+
+TEST(LatticePlannerTest, HeldUpComesCloserToSomeoneStanding) {
+  planning::LatticeConfig config;
+  const double kept = NearestToSomeoneStandingInACorridor(config);
+  EXPECT_GE(kept, config.person_margin_m() - 0.01);
+  config.set_nudge_after_s(3.0);
+  const double nudged = NearestToSomeoneStandingInACorridor(config);
+  EXPECT_LT(nudged, config.person_margin_m() - 0.02) << "kept " << kept;
+  EXPECT_GE(nudged, config.nudge_margin_m() - 0.01);
 }
 
 // A 1.0 m door in a wall between two rooms, and someone pacing through it
