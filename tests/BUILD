@@ -128,6 +128,7 @@ cc_test(
         "//third_party:absl",
         "//experiments:experiment_runner",
         "//experiments:results_table",
+        "//planning/local/lattice:lattice_planner",
         "//planning/local/teb:teb_planner",
         "//proto:experiment_spec_cc_proto",
         "//proto:text_spec",

@@ -15,7 +15,10 @@
 //  - niche used: two people who ignore the robot come head-on down a 1.6 m
 //    corridor; with global_planner.give_way the robot waits for them in
 //    the niche ahead and then goes on to the goal without touching anyone;
-//    without it, it meets them in the corridor.
+//    without it, it meets them in the corridor;
+//  - nudged past: people who avoid the robot stop for it in the 1.6 m
+//    corridor; the lattice held up comes closer (nudge_after_s) and they
+//    step aside.
 
 #include <algorithm>
 #include <cstdlib>
@@ -115,6 +118,16 @@ constexpr char kCorridor[] = R"pb(
   name: "corridor_160_avoid"
   arena_scenario { json_path: "data/stress/scenarios/corridor_160.json" force_factor_robot: 2.0 }
 )pb";
+
+// People who avoid the robot stop for it in the 1.6 m corridor, and a
+// lattice that keeps its margin from them waits with them until time runs
+// out (episodes 0 and 1 of lattice_turn_doubt, docs/results/
+// stress_lattice/); held up, it comes closer and they step aside.
+TEST(StressBehaviourTest, NudgedPastPeopleWhoStopForIt) {
+  EXPECT_EQ(Successes(Scene(kCorridor, "lattice { unforeseen_turn_weight: 1.0 nudge_after_s: 5.0 }"),
+                      "corridor_nudge"),
+            2);
+}
 
 TEST(StressBehaviourTest, NoZigZagDownACorridorWithOncomingPeople) {
   const std::vector<EpisodeRow> rows = RunScene(
