@@ -124,9 +124,8 @@ constexpr char kCorridor[] = R"pb(
 // out (episodes 0 and 1 of lattice_turn_doubt, docs/results/
 // stress_lattice/); held up, it comes closer and they step aside.
 TEST(StressBehaviourTest, NudgedPastPeopleWhoStopForIt) {
-  EXPECT_EQ(Successes(Scene(kCorridor, "lattice { unforeseen_turn_weight: 1.0 nudge_after_s: 5.0 }"),
-                      "corridor_nudge"),
-            2);
+  const char kNudging[] = "lattice { unforeseen_turn_weight: 1.0 nudge_after_s: 5.0 }";
+  EXPECT_EQ(Successes(Scene(kCorridor, kNudging), "corridor_nudge"), 2);
 }
 
 TEST(StressBehaviourTest, NoZigZagDownACorridorWithOncomingPeople) {

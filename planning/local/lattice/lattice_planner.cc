@@ -216,10 +216,8 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
   double cost = 0.0;
   double last_wall = from.wall;
   // DistanceAt is sqrt(2)-Lipschitz (bilinear over an exact distance
-  // field) and the speed moves monotonically from v to v_cmd: when the
-  // step cannot bring the robot within the wall band, no substep needs it.
-  // Until the robot has gone wall_slack (m) from where the distance was
-  // last looked up, it cannot be within the wall band.
+  // field): until the robot has gone wall_slack (m) from where it was last
+  // looked up, it cannot be within the wall band, and is not looked up.
   const double wall_band = wall_hard + config_.wall_clearance_m();
   double wall_slack = (from.wall - wall_band) / std::sqrt(2.0);
   double gone = 0.0;
@@ -459,7 +457,6 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   }
   nudging_ = config_.nudge_after_s() > 0.0 &&
              input.time_s - held_up_->since_s >= config_.nudge_after_s();
-  const bool nudging = nudging_;
   people_.clear();
   prediction_.SetMap(&costmap);
   std::vector<PeoplePrediction::Track>& tracks = tracks_;
@@ -469,7 +466,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
     tracks.push_back(prediction_.Predict(all, q, &foreseen));
     const double speed = all[q].velocity.norm();
     // Standing for the robot: taken to stand on (not to walk as before).
-    const bool nudged = nudging && speed < config_.nudge_speed_mps();
+    const bool nudged = nudging_ && speed < config_.nudge_speed_mps();
     if (nudged) tracks.back() = {{0.0, all[q].position}};
     people_.push_back({all[q].radius, speed,
                        nudged ? config_.nudge_margin_m() : config_.person_margin_m(),

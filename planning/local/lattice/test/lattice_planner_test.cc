@@ -141,7 +141,8 @@ double NearestToSomeoneStandingInACorridor(const planning::LatticeConfig& config
   OccupancyGrid grid = test_support::MakeEmptyGrid(160, 44, 0.1, true);
   test_support::AddBox(0.0, 0.0, 16.0, 1.0, &grid);
   test_support::AddBox(0.0, 2.6, 16.0, 4.4, &grid);
-  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {3.0, 1.8, 0.0}, {12.0, 1.8, 0.0});
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(grid, {3.0, 1.8, 0.0}, {12.0, 1.8, 0.0});
   EXPECT_TRUE(scene.ok()) << scene.status();
   if (!scene.ok()) return 0.0;
   DynamicObstacle person;
