@@ -107,8 +107,9 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
 Vec2 LatticePlanner::Target(const LocalPlanInput& input) const {
   const Path2 none;
   const Path2& path = input.global_path->size() >= 2 ? *input.global_path : none;
-  // Along the path towards the goal (the subgoal when there is no path).
-  const Pose2& end = path.empty() ? input.subgoal : input.goal;
+  // Along the path to its end (the subgoal when there is no path): the
+  // goal, or where a navigation behaviour leads (a refuge to give way in).
+  const Pose2& end = path.empty() ? input.subgoal : path.back();
   return PathWindow(input.pose, path, end, config_.target_ahead_m()).end();
 }
 

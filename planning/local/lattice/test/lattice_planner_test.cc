@@ -1,7 +1,8 @@
 // LatticePlanner (planners { lattice {} }): reaches its goal, keeps clear
 // of people who walk across or up behind it by timing its way round where
 // they will be, passes a door twice its width, comes closer to someone
-// standing in its way when held up (nudge_after_s), and is deterministic.
+// standing in its way when held up (nudge_after_s), follows a path that
+// ends short of the goal (a refuge to give way in), and is deterministic.
 
 #include "planning/local/lattice/lattice_planner.h"
 
@@ -67,6 +68,27 @@ TEST(LatticePlannerTest, DrivesToItsGoalAtFullSpeed) {
   EXPECT_LT(d.goal_distance_m, 0.3);
   // 7.7 m at 0.3 m/s is 26 s: the way is straight, at full speed.
   EXPECT_LT(d.steps, 280);
+}
+
+// Led elsewhere than to the goal (giving way: the navigation stack hands
+// over the way to a refuge as the path, the goal unchanged), it drives to
+// the path's end and stays there.
+TEST(LatticePlannerTest, FollowsAPathThatEndsShortOfTheGoal) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  const Pose2 refuge{3.0, 4.5, 0.0};
+  scene->path = test_support::StraightPath(scene->pose, refuge, 0.1);
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice();
+  for (int step = 0; step < 200; ++step) {
+    scene->UpdateSubgoal();
+    absl::StatusOr<LocalPlanResult> r = lattice->Plan(scene->Input());
+    ASSERT_TRUE(r.ok()) << r.status();
+    scene->Step(r->command, 0.1);
+  }
+  // 2.5 m away, reached within 20 s; the goal 6.4 m on from it.
+  EXPECT_LT(Distance(scene->pose, refuge), 0.4);
 }
 
 // A 0.9 m door (1.5x the robot's 0.6 m) in a wall across the way, off the
