@@ -98,6 +98,8 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
       CheckConfigField(kName, c.nudge_move_m() > 0.0, "nudge_move_m", c.nudge_move_m(), "> 0"),
       CheckConfigField(kName, c.nudge_speed_mps() >= 0.0, "nudge_speed_mps", c.nudge_speed_mps(),
                        ">= 0"),
+      CheckConfigField(kName, c.fallback_survive_s() >= 0.0, "fallback_survive_s",
+                       c.fallback_survive_s(), ">= 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -400,8 +402,15 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap, cons
   // Out of budget, or every way ends short: the most promising state found
   // (held up: the one nearest the target, the way left the least).
   if (best < 0) {
+    // fallback_survive_s: only states that far ahead (or the farthest).
+    int min_k = 0;
+    if (config_.fallback_survive_s() > 0.0) {
+      for (size_t i = 1; i < nodes_.size(); ++i) min_k = std::max(min_k, nodes_[i].k);
+      min_k = std::min<int>(min_k, std::lround(config_.fallback_survive_s() / config_.step_s()));
+    }
     double best_f = std::numeric_limits<double>::infinity();
     for (size_t i = 1; i < nodes_.size(); ++i) {
+      if (nodes_[i].k < min_k) continue;
       const double f = nudging_ ? nodes_[i].f - nodes_[i].g : nodes_[i].f;
       if (f < best_f) {
         best_f = f;

@@ -2,7 +2,8 @@
 // of people who walk across or up behind it by timing its way round where
 // they will be, passes a door twice its width, comes closer to someone
 // standing in its way when held up (nudge_after_s), follows a path that
-// ends short of the goal (a refuge to give way in), and is deterministic.
+// ends short of the goal (a refuge to give way in), out of budget keeps to
+// states that stay clear (fallback_survive_s), and is deterministic.
 
 #include "planning/local/lattice/lattice_planner.h"
 
@@ -119,6 +120,26 @@ TEST(LatticePlannerTest, LetsAPersonCrossingTheWayPass) {
       test_support::CrossedByPedestrian(lattice.get());
   ASSERT_TRUE(run.ok()) << run.status();
   EXPECT_GT(run->min_clearance_m, 0.15);
+  EXPECT_LT(run->goal_distance_m, 0.3);
+}
+
+// With a budget of 80 states every search runs out before the horizon:
+// driving to the most promising state found walks the robot into the
+// person crossing its way; fallback_survive_s 2 picks among the states
+// that stay clear 2 s ahead, and it lets them by.
+TEST(LatticePlannerTest, OutOfBudgetKeepsToStatesThatStayClear) {
+  planning::LatticeConfig config;
+  config.set_max_expansions(80);
+  std::unique_ptr<LocalPlanner> promising = MakeLattice(config);
+  absl::StatusOr<test_support::OvertakingRun> run =
+      test_support::CrossedByPedestrian(promising.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_LT(run->min_clearance_m, 0.0);
+  config.set_fallback_survive_s(2.0);
+  std::unique_ptr<LocalPlanner> surviving = MakeLattice(config);
+  run = test_support::CrossedByPedestrian(surviving.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_GT(run->min_clearance_m, 0.06);
   EXPECT_LT(run->goal_distance_m, 0.3);
 }
 
