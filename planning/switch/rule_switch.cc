@@ -33,6 +33,8 @@ double Feature(SwitchCondition::Feature f, const SwitchObservation& o) {
       return o.goal_rho_m;
     case SwitchCondition::SPEED_MPS:
       return std::abs(o.velocity.v);
+    case SwitchCondition::DYNAMIC_GROUPS:
+      return o.dynamic_groups;
     default:
       return 0.0;  // rejected by Create
   }

@@ -35,9 +35,19 @@ SwitchObservation MakeSwitchObservation(const LocalPlanInput& input,
                             ? dynamic_scan.range_max_m
                             : *std::min_element(dynamic_scan.ranges.begin(),
                                                 dynamic_scan.ranges.end());
-  for (float r : dynamic_scan.ranges) {
-    if (r <= dynamic_scan.range_max_m) ++o.dynamic_beams;
+  const std::vector<float>& d = dynamic_scan.ranges;
+  const size_t n = d.size();
+  auto dynamic = [&](size_t i) { return d[i] <= dynamic_scan.range_max_m; };
+  for (size_t i = 0; i < n; ++i) {
+    if (!dynamic(i)) continue;
+    ++o.dynamic_beams;
+    // A group starts where the beam before (round the scan) is not
+    // dynamic or reads a range more than kDynamicGroupJumpM away.
+    const size_t before = (i + n - 1) % n;
+    if (!dynamic(before) || std::abs(d[before] - d[i]) > kDynamicGroupJumpM) ++o.dynamic_groups;
   }
+  // Every beam dynamic and no jump anywhere: one thing all round.
+  if (o.dynamic_groups == 0 && o.dynamic_beams > 0) o.dynamic_groups = 1;
   return o;
 }
 

@@ -13,6 +13,8 @@
 
 namespace aio {
 
+inline constexpr double kDynamicGroupJumpM = 0.5;
+
 struct SwitchObservation {
   // Borrowed from the caller for the duration of the decision.
   const Scan* static_scan = nullptr;
@@ -28,6 +30,9 @@ struct SwitchObservation {
   double nearest_dynamic_m = 0;  // min of the dynamic scan
   double nearest_static_m = 0;   // min of the static scan
   int dynamic_beams = 0;         // dynamic beams within the lidar range
+  // Runs of neighbouring dynamic beams (the scan wraps round), split where
+  // the range jumps by more than kDynamicGroupJumpM: about the people in view.
+  int dynamic_groups = 0;
 };
 
 // Builds the observation of `input` with the given scans (which must

@@ -95,9 +95,46 @@ TEST(RuleSwitchTest, ObservationFeatures) {
   EXPECT_DOUBLE_EQ(o.nearest_static_m, 2.0);
   EXPECT_FLOAT_EQ(o.nearest_dynamic_m, 1.3f);
   EXPECT_EQ(o.dynamic_beams, 2);
+  // 1.3 m and 3.5 m side by side: two things.
+  EXPECT_EQ(o.dynamic_groups, 2);
   EXPECT_DOUBLE_EQ(o.goal_rho_m, 3.0);
   EXPECT_NEAR(o.goal_theta_rad, 0.0, 1e-12);
   EXPECT_NEAR(o.subgoal_theta_rad, -M_PI / 2, 1e-12);
+}
+
+// Runs of neighbouring dynamic beams, one per person in view: a run split
+// where the range jumps, and one wrapping round the scan's ends.
+TEST(RuleSwitchTest, DynamicGroupsCountsPeopleInView) {
+  const Scan st = Uniform(2.0f);
+  Scan dyn = Uniform(4.5f);
+  const int n = static_cast<int>(dyn.ranges.size());
+  for (int i = 10; i < 15; ++i) dyn.ranges[i] = 1.0f;   // one person
+  for (int i = 15; i < 18; ++i) dyn.ranges[i] = 2.0f;   // another behind
+  for (int i = 30; i < 33; ++i) dyn.ranges[i] = 1.2f;   // a third
+  dyn.ranges[n - 1] = dyn.ranges[0] = 0.8f;             // across the seam
+  LocalPlanInput input;
+  const SwitchObservation o = MakeSwitchObservation(input, st, dyn);
+  EXPECT_EQ(o.dynamic_beams, 13);
+  EXPECT_EQ(o.dynamic_groups, 4);
+  auto sw = Make(R"pb(rule {
+    rules {
+      all_of { feature: DYNAMIC_GROUPS op: GREATER_EQUAL threshold: 4 }
+      use: "mpc"
+    }
+    otherwise: "lattice"
+  })pb", {"lattice", "mpc"});
+  ASSERT_NE(sw, nullptr);
+  auto choose = [&](const SwitchObservation& obs) {
+    SwitchContext ctx;
+    ctx.observation = &obs;
+    ctx.input = &input;
+    absl::StatusOr<int> k = sw->Choose(ctx);
+    EXPECT_TRUE(k.ok()) << k.status();
+    return k.ok() ? *k : -1;
+  };
+  EXPECT_EQ(choose(o), 1);
+  dyn.ranges[30] = dyn.ranges[31] = dyn.ranges[32] = 4.5f;  // three in view
+  EXPECT_EQ(choose(MakeSwitchObservation(input, st, dyn)), 0);
 }
 
 TEST(RuleSwitchTest, ErrorsNameTheFieldAndValue) {
