@@ -15,7 +15,8 @@
 //  - niche used: two people who ignore the robot come head-on down a 1.6 m
 //    corridor; with global_planner.give_way the robot waits for them in
 //    the niche ahead and then goes on to the goal without touching anyone;
-//    without it, it meets them in the corridor;
+//    without it, it meets them in the corridor; the lattice planner, led
+//    there the same way, waits in the niche too;
 //  - nudged past: people who avoid the robot stop for it in the 1.6 m
 //    corridor; the lattice held up comes closer (nudge_after_s) and they
 //    step aside.
@@ -207,6 +208,21 @@ TEST(StressBehaviourTest, NicheUsedWhenPeopleComeHeadOn) {
   }
   // Without giving way the robot meets the people in the corridor.
   EXPECT_EQ(Successes(spec, "niche_meet"), 0);
+}
+
+// The lattice led to the refuge: it aims at the end of the way it is
+// given, so it stops in the niche (before 4c0f915 it aimed on past it to
+// the goal and met the people in the corridor in every episode).
+TEST(StressBehaviourTest, LatticeWaitsInTheNicheItIsLedTo) {
+  proto::ExperimentSpec giving =
+      Scene(kNiche, "lattice { unforeseen_turn_weight: 1.0 nudge_after_s: 5.0 }");
+  giving.mutable_global_planner()->mutable_give_way();
+  for (const EpisodeRow& r : RunScene(giving, "niche_lattice", /*trajectories=*/2)) {
+    EXPECT_EQ(r.outcome, "success") << r.episode;
+    EXPECT_EQ(r.collisions, 0) << r.episode;
+    EXPECT_GE(r.give_ways, 1) << r.episode;
+  }
+  for (const Extent& e : Extents("niche_lattice")) EXPECT_GT(e.highest_y, 2.6);
 }
 
 }  // namespace
