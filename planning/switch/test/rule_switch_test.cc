@@ -29,6 +29,16 @@ std::unique_ptr<PlannerSwitch> Make(const std::string& text,
   return s.ok() ? std::move(*s) : nullptr;
 }
 
+// The candidate `sw` picks for observation `obs` of `input` (-1 on error).
+int ChooseOn(PlannerSwitch& sw, const SwitchObservation& obs, const LocalPlanInput& input) {
+  SwitchContext ctx;
+  ctx.observation = &obs;
+  ctx.input = &input;
+  absl::StatusOr<int> k = sw.Choose(ctx);
+  EXPECT_TRUE(k.ok()) << k.status();
+  return k.ok() ? *k : -1;
+}
+
 // Chooses with a static scan of walls at `static_m` everywhere, and a
 // dynamic scan that sees one pedestrian at `dynamic_m` over `beams` beams.
 int Choose(PlannerSwitch& sw, double static_m, double dynamic_m, int beams,
@@ -39,13 +49,7 @@ int Choose(PlannerSwitch& sw, double static_m, double dynamic_m, int beams,
   LocalPlanInput input;
   input.goal = Pose2{goal.x(), goal.y(), 0};
   input.subgoal = input.goal;
-  const SwitchObservation obs = MakeSwitchObservation(input, st, dyn);
-  SwitchContext ctx;
-  ctx.observation = &obs;
-  ctx.input = &input;
-  absl::StatusOr<int> k = sw.Choose(ctx);
-  EXPECT_TRUE(k.ok()) << k.status();
-  return k.ok() ? *k : -1;
+  return ChooseOn(sw, MakeSwitchObservation(input, st, dyn), input);
 }
 
 TEST(RuleSwitchTest, DefaultIsTheOriginalSimpleAllInOne) {
@@ -124,17 +128,9 @@ TEST(RuleSwitchTest, DynamicGroupsCountsPeopleInView) {
     otherwise: "lattice"
   })pb", {"lattice", "mpc"});
   ASSERT_NE(sw, nullptr);
-  auto choose = [&](const SwitchObservation& obs) {
-    SwitchContext ctx;
-    ctx.observation = &obs;
-    ctx.input = &input;
-    absl::StatusOr<int> k = sw->Choose(ctx);
-    EXPECT_TRUE(k.ok()) << k.status();
-    return k.ok() ? *k : -1;
-  };
-  EXPECT_EQ(choose(o), 1);
+  EXPECT_EQ(ChooseOn(*sw, o, input), 1);
   dyn.ranges[30] = dyn.ranges[31] = dyn.ranges[32] = 4.5f;  // three in view
-  EXPECT_EQ(choose(MakeSwitchObservation(input, st, dyn)), 0);
+  EXPECT_EQ(ChooseOn(*sw, MakeSwitchObservation(input, st, dyn), input), 0);
 }
 
 TEST(RuleSwitchTest, ErrorsNameTheFieldAndValue) {
