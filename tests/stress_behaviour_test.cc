@@ -99,7 +99,8 @@ constexpr char kDeadEnd[] = R"pb(
 )pb";
 
 TEST(StressBehaviourTest, DeadEndLeftWhenBlockagesAreLearned) {
-  proto::ExperimentSpec spec = Scene(kDeadEnd, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }");
+  proto::ExperimentSpec spec =
+      Scene(kDeadEnd, "teb { min_obstacle_dist_m: 0.1 inflation_dist_m: 0.4 }");
   ASSERT_TRUE(spec.global_planner().has_blockage());
   ASSERT_TRUE(spec.global_planner().has_recovery());
   proto::ExperimentSpec learning = spec;  // blockage memory alone

@@ -47,6 +47,7 @@ import sys
 import numpy as np
 
 STEP_S = 0.1  # the recordings' step
+CELL_M = 0.05  # the search's cells (coarser maps are split into these)
 # Of every 5 steps (0.5 s) the robot moves one cell on 3: 0.15 m per 0.5 s
 # = 0.3 m/s along the axes at 0.05 m cells; scaled for other speeds below.
 FOUR = [(1, 0), (-1, 0), (0, 1), (0, -1)]
@@ -76,15 +77,16 @@ def near_walls(occupied, res, clearance):
 
 
 def parse_spec_worlds(spec_text):
-    """world name -> (json_path, force_factor_robot) from a spec's text."""
-    worlds = {}
+    """[(name, json_path, force_factor_robot)] in the spec's world order (a
+    world's index in the trajectory file names)."""
+    worlds = []
     for m in re.finditer(r'worlds\s*\{\s*name:\s*"([^"]+)"\s*arena_scenario\s*\{([^}]*)\}',
                          spec_text):
         body = m.group(2)
         path = re.search(r'json_path:\s*"([^"]+)"', body)
         force = re.search(r'force_factor_robot:\s*([-0-9.eE]+)', body)
-        worlds[m.group(1)] = (path.group(1) if path else None,
-                              float(force.group(1)) if force else 0.0)
+        worlds.append((m.group(1), path.group(1) if path else None,
+                       float(force.group(1)) if force else 0.0))
     return worlds
 
 
@@ -116,6 +118,12 @@ def load_map(root, json_path):
     with open(os.path.join(root, json_path)) as f:
         scenario = json.load(f)
     yaml_path = os.path.join(root, scenario["map_path"])
+    if not os.path.exists(yaml_path):
+        # The arena files name a map on their authors' machine; as the C++
+        # loader (formats/arena_scenario.h), the file's stem without
+        # "_obsNN" names a folder of <json dir>/../maps holding map.yaml.
+        stem = re.sub(r"_obs\d+$", "", os.path.splitext(os.path.basename(json_path))[0])
+        yaml_path = os.path.join(root, os.path.dirname(json_path), "..", "maps", stem, "map.yaml")
     fields = {}
     with open(yaml_path) as f:
         for line in f:
@@ -123,11 +131,25 @@ def load_map(root, json_path):
             if ":" in line:
                 key, value = line.split(":", 1)
                 fields[key.strip()] = value.strip()
-    image = read_pgm(os.path.join(os.path.dirname(yaml_path), fields["image"]))
+    image_path = os.path.join(os.path.dirname(yaml_path), fields["image"])
+    if image_path.lower().endswith(".png"):
+        import matplotlib.image  # the arena maps; python3-matplotlib
+        image = matplotlib.image.imread(image_path).astype(float)
+        if image.ndim == 3:
+            image = image[:, :, :3].mean(axis=2)
+    else:
+        image = read_pgm(image_path)
     occupancy = image if int(fields.get("negate", "0")) else 1.0 - image
     occupied = occupancy > float(fields.get("occupied_thresh", "0.65"))
     origin = [float(v) for v in fields["origin"].strip("[]").split(",")]
-    return np.flipud(occupied), float(fields["resolution"]), origin[0], origin[1]
+    res = float(fields["resolution"])
+    # The search moves the robot a cell at a time: a coarse map (the arena
+    # maps' 0.3 m) is split into CELL_M cells, each pixel a block of them.
+    factor = int(round(res / CELL_M))
+    if factor > 1:
+        occupied = np.kron(occupied, np.ones((factor, factor), dtype=bool))
+        res /= factor
+    return np.flipud(occupied), res, origin[0], origin[1]
 
 
 def episode_rows(run):
@@ -223,14 +245,20 @@ def main():
     files = sorted(f for f in glob.glob(os.path.join(args.run, "trajectories", "*.csv"))
                    if not f.endswith("_agents.csv"))
     maps, results = {}, []
+    names = [w[0] for w in worlds]
+
+    def label(index, world, agents):
+        # Worlds of one name (the arena cells) are told apart by their agents.
+        return world if names.count(world) == 1 else "%s %s agents" % (world, agents)
+
     for path in files:
         m = pattern.match(os.path.basename(path))
         if not m:
             continue
         planner, index, world, episode = m.group(1), int(m.group(2)), m.group(3), int(m.group(5))
-        if (wanted and world not in wanted) or world not in worlds:
+        if (wanted and world not in wanted) or index >= len(worlds):
             continue
-        json_path, force = worlds[world]
+        _, json_path, force = worlds[index]
         if force > 0 or json_path is None:
             continue  # people who avoid the robot: their future depends on it
         row = rows.get((planner, index, episode))
@@ -246,8 +274,8 @@ def main():
                        (float(row["goal_x_m"]), float(row["goal_y_m"])),
                        agents, limit, args.speed, args.clearance, args.goal_radius)
         full = row["outcome"] == "timeout"
-        results.append((world, index, episode, found, full, limit))
-        print("%s e%03d: %s" % (world, episode,
+        results.append((label(index, world, m.group(4)), index, episode, found, full, limit))
+        print("%s e%03d: %s" % (results[-1][0], episode,
                                 "clean way, arrives %.1f s" % found if found is not None
                                 else ("no clean way in %.0f s" % limit if full
                                       else "none by the recording's end (%.0f s)" % limit)),

@@ -3,8 +3,10 @@ robot's speed when nobody is about, none through a gap narrower than the
 robot's collision range or a door someone stands in, and a later one behind
 a person walking through the door."""
 
+import json
 import os
 import sys
+import tempfile
 import unittest
 
 import numpy as np
@@ -61,6 +63,43 @@ class SearchTest(unittest.TestCase):
         arrival = search(rooms(1.2), agents)
         self.assertIsNotNone(arrival)
         self.assertGreater(arrival, alone)
+
+    def test_worlds_of_one_name_are_kept_apart_in_spec_order(self):
+        spec = """
+        worlds { name: "eval_indoor" arena_scenario { json_path: "a/eval_indoor_obs05.json" } }
+        worlds { name: "eval_indoor" arena_scenario { json_path: "a/eval_indoor_obs20.json" } }
+        worlds { name: "door" arena_scenario { json_path: "d.json" force_factor_robot: 2 } }
+        """
+        self.assertEqual(bound.parse_spec_worlds(spec),
+                         [("eval_indoor", "a/eval_indoor_obs05.json", 0.0),
+                          ("eval_indoor", "a/eval_indoor_obs20.json", 0.0),
+                          ("door", "d.json", 2.0)])
+
+    def test_a_map_named_on_another_machine_is_found_by_the_file_name(self):
+        with tempfile.TemporaryDirectory() as root:
+            os.makedirs(os.path.join(root, "maps", "hall"))
+            os.makedirs(os.path.join(root, "scenarios"))
+            with open(os.path.join(root, "scenarios", "hall_obs10.json"), "w") as f:
+                json.dump({"map_path": "/home/someone/maps/hall/map.yaml"}, f)
+            with open(os.path.join(root, "maps", "hall", "map.yaml"), "w") as f:
+                f.write("image: map.pgm\nresolution: 0.05\norigin: [1.0, 2.0, 0.0]\n")
+            with open(os.path.join(root, "maps", "hall", "map.pgm"), "wb") as f:
+                f.write(b"P5\n2 1\n255\n" + bytes([0, 255]))  # black (a wall), white
+            occupied, res, ox, oy = bound.load_map(root, "scenarios/hall_obs10.json")
+        self.assertEqual((res, ox, oy), (0.05, 1.0, 2.0))
+        self.assertEqual(occupied.tolist(), [[True, False]])
+
+    def test_a_coarse_map_is_split_into_search_cells(self):
+        with tempfile.TemporaryDirectory() as root:
+            with open(os.path.join(root, "s.json"), "w") as f:
+                json.dump({"map_path": "m.yaml"}, f)
+            with open(os.path.join(root, "m.yaml"), "w") as f:
+                f.write("image: m.pgm\nresolution: 0.15\norigin: [0.0, 0.0, 0.0]\n")
+            with open(os.path.join(root, "m.pgm"), "wb") as f:
+                f.write(b"P5\n2 1\n255\n" + bytes([255, 0]))  # free, a wall
+            occupied, res, _, _ = bound.load_map(root, "s.json")
+        self.assertAlmostEqual(res, 0.05)
+        self.assertEqual(occupied.tolist(), [[False] * 3 + [True] * 3] * 3)
 
     def test_wilson_interval(self):
         lo, hi = bound.wilson(20, 20)

@@ -316,8 +316,9 @@ std::vector<std::pair<double, double>> LatticePlanner::Commands(
   return commands;
 }
 
-LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap, const LocalPlanInput& input,
-                                           int steps, bool escaping) {
+LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
+                                                    const LocalPlanInput& input,
+                                                    int steps, bool escaping) {
   const RobotModel& r = robot();
   const int substeps = config_.substeps();
   const double bin = 2.0 * M_PI / config_.heading_bins();
@@ -364,8 +365,10 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap, cons
     const int sample0 = node.k * substeps;
     const double t_end = (node.k + 1) * config_.step_s();
     const double band = config_.person_margin_m() +
-                        std::min(config_.margin_growth_mps() * t_end, config_.person_clearance_m()) +
-                        config_.person_clearance_m() + config_.clearance_growth_mps() * t_end;
+                        std::min(config_.margin_growth_mps() * t_end,
+                                 config_.person_clearance_m()) +
+                        config_.person_clearance_m() +
+                        config_.clearance_growth_mps() * t_end;
     for (size_t q = 0; q < people_.size(); ++q) {
       const Vec2& at = predicted_[sample0 * people_.size() + q];
       const double limit = people_[q].radius + r.radius_m + band + reach +
@@ -501,7 +504,8 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
 
   standing_.clear();
   for (int q : config_.route_around_standing() ? kept : std::vector<int>()) {
-    if (all[q].velocity.norm() < kStandingMps) standing_.push_back({all[q].position, all[q].radius});
+    if (all[q].velocity.norm() < kStandingMps)
+      standing_.push_back({all[q].position, all[q].radius});
   }
   target_ = Target(input);
   BuildRoute(costmap, robot_at, target_);

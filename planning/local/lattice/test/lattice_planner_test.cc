@@ -62,7 +62,8 @@ Drive DriveToGoal(LocalPlanner* planner, PlannerScene* scene, int max_steps) {
 
 TEST(LatticePlannerTest, DrivesToItsGoalAtFullSpeed) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
-  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
   ASSERT_TRUE(scene.ok()) << scene.status();
   std::unique_ptr<LocalPlanner> lattice = MakeLattice();
   const Drive d = DriveToGoal(lattice.get(), &*scene, 400);
@@ -99,11 +100,14 @@ TEST(LatticePlannerTest, PassesADoorOneAndAHalfTimesItsWidth) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(120, 80, 0.1, true);
   test_support::AddBox(5.9, 0.0, 6.1, 5.05, &grid);
   test_support::AddBox(5.9, 5.95, 6.1, 8.0, &grid);
-  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {2.0, 3.0, 0.0}, {10.0, 3.0, 0.0});
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(grid, {2.0, 3.0, 0.0}, {10.0, 3.0, 0.0});
   ASSERT_TRUE(scene.ok()) << scene.status();
   // The global path as a planner would give it: through the door.
-  scene->path = test_support::StraightPath({2.0, 3.0, 0.0}, {6.0, 5.5, 0.0}, 0.1);
-  const Path2 out = test_support::StraightPath({6.0, 5.5, 0.0}, {10.0, 3.0, 0.0}, 0.1);
+  scene->path =
+      test_support::StraightPath({2.0, 3.0, 0.0}, {6.0, 5.5, 0.0}, 0.1);
+  const Path2 out =
+      test_support::StraightPath({6.0, 5.5, 0.0}, {10.0, 3.0, 0.0}, 0.1);
   scene->path.insert(scene->path.end(), out.begin() + 1, out.end());
   scene->UpdateSubgoal();
   std::unique_ptr<LocalPlanner> lattice = MakeLattice();
@@ -161,7 +165,8 @@ TEST(LatticePlannerTest, StepsAsideForAPersonFromBehind) {
 // of them.
 TEST(LatticePlannerTest, GoesRoundSomeoneStandingWithoutWeaving) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
-  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
   ASSERT_TRUE(scene.ok()) << scene.status();
   DynamicObstacle person;
   person.position = Vec2(5.0, 3.0);
@@ -173,14 +178,16 @@ TEST(LatticePlannerTest, GoesRoundSomeoneStandingWithoutWeaving) {
   const Drive d = DriveToGoal(lattice.get(), &*scene, 500);
   EXPECT_LT(d.goal_distance_m, 0.3);
   EXPECT_GT(d.min_person_m, 0.06);
-  EXPECT_LT(d.turned_rad / d.driven_m, 1.0) << d.turned_rad << " rad over " << d.driven_m << " m";
+  EXPECT_LT(d.turned_rad / d.driven_m, 1.0)
+      << d.turned_rad << " rad over " << d.driven_m << " m";
 }
 
 // Someone standing in the middle of a 1.6 m corridor, with no room to
 // pass them: the robot keeps person_margin_m from them; held up
 // (nudge_after_s), it comes closer -- to nudge_margin_m, never nearer --
 // as to someone who stopped for it and would step aside.
-double NearestToSomeoneStandingInACorridor(const planning::LatticeConfig& config) {
+double NearestToSomeoneStandingInACorridor(
+    const planning::LatticeConfig& config) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(160, 44, 0.1, true);
   test_support::AddBox(0.0, 0.0, 16.0, 1.0, &grid);
   test_support::AddBox(0.0, 2.6, 16.0, 4.4, &grid);
@@ -212,12 +219,15 @@ Drive ThroughAPacedDoor(LocalPlanner* planner) {
   OccupancyGrid grid = test_support::MakeEmptyGrid(120, 80, 0.1, true);
   test_support::AddBox(5.9, 0.0, 6.1, 3.45, &grid);
   test_support::AddBox(5.9, 4.55, 6.1, 8.0, &grid);
-  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(grid, {2.0, 2.0, 0.0}, {10.0, 6.0, 0.0});
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(grid, {2.0, 2.0, 0.0}, {10.0, 6.0, 0.0});
   EXPECT_TRUE(scene.ok()) << scene.status();
   if (!scene.ok()) return Drive();
-  scene->path = test_support::StraightPath({2.0, 2.0, 0.0}, {5.5, 4.0, 0.0}, 0.1);
-  for (const Path2& leg : {test_support::StraightPath({5.5, 4.0, 0.0}, {6.5, 4.0, 0.0}, 0.1),
-                           test_support::StraightPath({6.5, 4.0, 0.0}, {10.0, 6.0, 0.0}, 0.1)}) {
+  scene->path =
+      test_support::StraightPath({2.0, 2.0, 0.0}, {5.5, 4.0, 0.0}, 0.1);
+  for (const Path2& leg :
+       {test_support::StraightPath({5.5, 4.0, 0.0}, {6.5, 4.0, 0.0}, 0.1),
+        test_support::StraightPath({6.5, 4.0, 0.0}, {10.0, 6.0, 0.0}, 0.1)}) {
     scene->path.insert(scene->path.end(), leg.begin() + 1, leg.end());
   }
   scene->UpdateSubgoal();
@@ -238,16 +248,19 @@ TEST(LatticePlannerTest, TimesADoorSomeonePacesThrough) {
   // closer (measured: 0.14 m, the lattice 0.33 m).
   proto::LocalPlannerConfig straight;
   straight.mutable_straight_line();
-  absl::StatusOr<std::unique_ptr<LocalPlanner>> blind = CreateLocalPlanner(straight, RobotModel());
+  absl::StatusOr<std::unique_ptr<LocalPlanner>> blind =
+      CreateLocalPlanner(straight, RobotModel());
   ASSERT_TRUE(blind.ok()) << blind.status();
   EXPECT_LT(ThroughAPacedDoor(blind->get()).min_person_m, d.min_person_m);
 }
 
 // An empty walled room of width x height 0.1 m cells with one person.
-absl::StatusOr<PlannerScene> RoomWithAPerson(int width, int height, const Pose2& start,
-                                             const Pose2& goal, const Vec2& at, const Vec2& velocity) {
-  absl::StatusOr<PlannerScene> scene =
-      test_support::MakeScene(test_support::MakeEmptyGrid(width, height, 0.1, true), start, goal);
+absl::StatusOr<PlannerScene> RoomWithAPerson(int width, int height,
+                                             const Pose2& start,
+                                             const Pose2& goal, const Vec2& at,
+                                             const Vec2& velocity) {
+  absl::StatusOr<PlannerScene> scene = test_support::MakeScene(
+      test_support::MakeEmptyGrid(width, height, 0.1, true), start, goal);
   if (!scene.ok()) return scene;
   DynamicObstacle person;
   person.position = at;
