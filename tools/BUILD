@@ -8,3 +8,12 @@ sh_test(
         "test/clean_success_bound_test.py",
     ],
 )
+
+sh_test(
+    name = "collision_sources_test",
+    srcs = ["test/collision_sources_test.sh"],
+    data = [
+        "collision_sources.py",
+        "test/collision_sources_test.py",
+    ],
+)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """What the robot collided with: walls or people, from recorded trajectories.
 
-    python3 tools/collision_sources.py RUN_DIR [RUN_DIR ...]
+    python3 tools/collision_sources.py [--people] RUN_DIR [RUN_DIR ...]
 
 RUN_DIR is a run folder written with `//experiments:run -- --trajectories=N`
 (its trajectories/ holds <planner>_w<i>_<world>_<agents>_e<k>.csv and the
@@ -12,6 +12,12 @@ centre, or a wall when the nearest scan return (min_range_m) is nearer than
 every person (by more than 0.02 m, the scan's cell). Prints, per planner and
 world (and over all worlds), the episodes, the collision onsets and how many
 were walls / people; with several runs, planners are named <planner>@<run>.
+
+With --people, also one line per collision onset with a person: when, who,
+their speed and where they came from (bearing off the robot's heading, 0 =
+ahead, 180 = behind), the robot's speed, and how far from where they were a
+constant-velocity prediction made 1, 2 and 3 s before put them (metres: a
+small number is someone walking straight, a large one someone who turned).
 """
 
 import collections
@@ -56,11 +62,53 @@ def onsets(path):
     return wall, people
 
 
+def person_onsets(path):
+    """One dict per collision onset with a person in one episode's trajectory."""
+    with open(path) as f:
+        steps = list(csv.DictReader(f))
+    at = collections.defaultdict(dict)  # time (0.1 s ticks) -> agent -> row
+    with open(path[: -len(".csv")] + "_agents.csv") as f:
+        for row in csv.DictReader(f):
+            at[round(float(row["time_s"]) * 10)][row["agent"]] = row
+    out, previous = [], 0
+    for step in steps:
+        count = int(step["collisions"])
+        new, previous = count > previous, count
+        if not new:
+            continue
+        tick = round(float(step["time_s"]) * 10)
+        x, y, yaw = float(step["x_m"]), float(step["y_m"]), float(step["yaw_rad"])
+        people = at.get(tick, {})
+        if not people:
+            continue
+        who = min(people, key=lambda k: math.hypot(float(people[k]["x_m"]) - x,
+                                                   float(people[k]["y_m"]) - y))
+        p = people[who]
+        px, py = float(p["x_m"]), float(p["y_m"])
+        if float(step["min_range_m"]) < math.hypot(px - x, py - y) - float(p["radius_m"]) - 0.02:
+            continue  # a wall
+        bearing = math.degrees(math.atan2(py - y, px - x) - yaw)
+        errors = []
+        for back in (1, 2, 3):
+            b = at.get(tick - 10 * back, {}).get(who)
+            errors.append(math.nan if b is None else math.hypot(
+                float(b["x_m"]) + float(b["vx_mps"]) * back - px,
+                float(b["y_m"]) + float(b["vy_mps"]) * back - py))
+        out.append({"time_s": float(step["time_s"]), "agent": who,
+                    "speed_mps": math.hypot(float(p["vx_mps"]), float(p["vy_mps"])),
+                    "bearing_deg": (bearing + 180.0) % 360.0 - 180.0,
+                    "robot_v_mps": float(step["v_mps"]), "cv_error_m": errors})
+    return out
+
+
 def main(argv):
     if len(argv) < 2:
         print(__doc__.strip(), file=sys.stderr)
         return 2
+    detail = "--people" in argv
+    argv = [a for a in argv if a != "--people"]
     table = collections.OrderedDict()
+    lines = []
     for run in argv[1:]:
         files = sorted(glob.glob(os.path.join(run, "trajectories", "*.csv")))
         files = [f for f in files if not f.endswith("_agents.csv")]
@@ -76,6 +124,13 @@ def main(argv):
                 planner += "@" + os.path.basename(os.path.normpath(run))
             key = (planner, int(m["world_index"]), m["world"])
             wall, people = onsets(path)
+            if detail:
+                for o in person_onsets(path):
+                    lines.append(
+                        f"| {planner} | {m['world']} {m['agents']} | {int(m['episode'])} | "
+                        f"{o['time_s']:.1f} | {o['agent']} | {o['speed_mps']:.2f} | "
+                        f"{o['bearing_deg']:.0f} | {o['robot_v_mps']:.2f} | "
+                        + " / ".join(f"{e:.2f}" for e in o["cv_error_m"]) + " |")
             t = table.setdefault(key, [0, 0, 0])
             t[0] += 1
             t[1] += wall
@@ -92,6 +147,12 @@ def main(argv):
             totals[planner][i] += v
     for planner, (episodes, wall, people) in totals.items():
         print(f"| {planner} | all | {episodes} | {wall + people} | {wall} | {people} |")
+    if detail:
+        print()
+        print("| planner | world | episode | time (s) | person | speed (m/s) | bearing (deg) "
+              "| robot v (m/s) | constant-velocity error from 1 / 2 / 3 s before (m) |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        print("\n".join(lines))
     return 0
 
 
