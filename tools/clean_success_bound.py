@@ -77,15 +77,22 @@ def near_walls(occupied, res, clearance):
 
 
 def parse_spec_worlds(spec_text):
-    """[(name, json_path, force_factor_robot)] in the spec's world order (a
-    world's index in the trajectory file names)."""
+    """[(name, json_path, force_factor_robot)], one per `worlds` block in the
+    spec's order (a world's index in the trajectory file names); json_path
+    None for a world that is not an arena scenario."""
     worlds = []
-    for m in re.finditer(r'worlds\s*\{\s*name:\s*"([^"]+)"\s*arena_scenario\s*\{([^}]*)\}',
-                         spec_text):
-        body = m.group(2)
+    for m in re.finditer(r'(?m)^\s*worlds\s*\{', spec_text):
+        depth, end = 0, m.end() - 1
+        for end in range(m.end() - 1, len(spec_text)):
+            depth += {"{": 1, "}": -1}.get(spec_text[end], 0)
+            if depth == 0:
+                break
+        body = spec_text[m.end():end]
+        name = re.search(r'^\s*name:\s*"([^"]+)"', body, re.M)
         path = re.search(r'json_path:\s*"([^"]+)"', body)
         force = re.search(r'force_factor_robot:\s*([-0-9.eE]+)', body)
-        worlds.append((m.group(1), path.group(1) if path else None,
+        worlds.append((name.group(1) if name else "",
+                       path.group(1) if path else None,
                        float(force.group(1)) if force else 0.0))
     return worlds
 
@@ -247,7 +254,7 @@ def main():
     maps, results = {}, []
     names = [w[0] for w in worlds]
 
-    def label(index, world, agents):
+    def label(world, agents):
         # Worlds of one name (the arena cells) are told apart by their agents.
         return world if names.count(world) == 1 else "%s %s agents" % (world, agents)
 
@@ -274,7 +281,7 @@ def main():
                        (float(row["goal_x_m"]), float(row["goal_y_m"])),
                        agents, limit, args.speed, args.clearance, args.goal_radius)
         full = row["outcome"] == "timeout"
-        results.append((label(index, world, m.group(4)), index, episode, found, full, limit))
+        results.append((label(world, m.group(4)), index, episode, found, full, limit))
         print("%s e%03d: %s" % (results[-1][0], episode,
                                 "clean way, arrives %.1f s" % found if found is not None
                                 else ("no clean way in %.0f s" % limit if full

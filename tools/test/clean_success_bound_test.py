@@ -68,11 +68,16 @@ class SearchTest(unittest.TestCase):
         spec = """
         worlds { name: "eval_indoor" arena_scenario { json_path: "a/eval_indoor_obs05.json" } }
         worlds { name: "eval_indoor" arena_scenario { json_path: "a/eval_indoor_obs20.json" } }
+        worlds {
+          name: "generated"
+          generated { size_m: 16 }
+        }
         worlds { name: "door" arena_scenario { json_path: "d.json" force_factor_robot: 2 } }
         """
         self.assertEqual(bound.parse_spec_worlds(spec),
                          [("eval_indoor", "a/eval_indoor_obs05.json", 0.0),
                           ("eval_indoor", "a/eval_indoor_obs20.json", 0.0),
+                          ("generated", None, 0.0),
                           ("door", "d.json", 2.0)])
 
     def test_a_map_named_on_another_machine_is_found_by_the_file_name(self):
