@@ -31,15 +31,17 @@ import sys
 NAME = re.compile(r"^(?P<planner>.+)_w(?P<world_index>\d+)_(?P<world>.+)_(?P<agents>\d+)_e(?P<episode>\d+)\.csv$")
 
 
-def onsets(path):
-    """(wall, people) collision onsets of one episode's trajectory."""
+def _onsets(path):
+    """Yields (step, people, nearest, is_wall) for each collision onset of one
+    episode's trajectory: the step's row, the people then ({agent: row} by
+    0.1 s tick), the agent whose surface is nearest the robot's centre (None
+    when nobody is about) and whether the onset is put down to a wall."""
     with open(path) as f:
         steps = list(csv.DictReader(f))
-    agents = collections.defaultdict(list)
+    at = collections.defaultdict(dict)  # 0.1 s tick -> agent -> row
     with open(path[: -len(".csv")] + "_agents.csv") as f:
         for row in csv.DictReader(f):
-            agents[row["time_s"]].append(row)
-    wall = people = 0
+            at[_tick(row["time_s"])][row["agent"]] = row
     previous, touching = 0, False
     for step in steps:
         count = int(step["collisions"])
@@ -51,42 +53,37 @@ def onsets(path):
             continue
         touching = True
         x, y = float(step["x_m"]), float(step["y_m"])
-        nearest_person = min(
-            (math.hypot(float(a["x_m"]) - x, float(a["y_m"]) - y) - float(a["radius_m"])
-             for a in agents.get(step["time_s"], [])),
-            default=math.inf)
-        if float(step["min_range_m"]) < nearest_person - 0.02:
-            wall += 1
-        else:
-            people += 1
-    return wall, people
+        people = at.get(_tick(step["time_s"]), {})
+
+        def surface(k):
+            a = people[k]
+            return math.hypot(float(a["x_m"]) - x, float(a["y_m"]) - y) - float(a["radius_m"])
+
+        nearest = min(people, key=surface, default=None)
+        gap = surface(nearest) if nearest is not None else math.inf
+        yield step, at, nearest, float(step["min_range_m"]) < gap - 0.02
+
+
+def _tick(time_s):
+    return round(float(time_s) * 10)
+
+
+def onsets(path):
+    """(wall, people) collision onsets of one episode's trajectory."""
+    walls = [is_wall for _, _, _, is_wall in _onsets(path)]
+    return sum(walls), len(walls) - sum(walls)
 
 
 def person_onsets(path):
     """One dict per collision onset with a person in one episode's trajectory."""
-    with open(path) as f:
-        steps = list(csv.DictReader(f))
-    at = collections.defaultdict(dict)  # time (0.1 s ticks) -> agent -> row
-    with open(path[: -len(".csv")] + "_agents.csv") as f:
-        for row in csv.DictReader(f):
-            at[round(float(row["time_s"]) * 10)][row["agent"]] = row
-    out, previous = [], 0
-    for step in steps:
-        count = int(step["collisions"])
-        new, previous = count > previous, count
-        if not new:
+    out = []
+    for step, at, who, is_wall in _onsets(path):
+        if is_wall:
             continue
-        tick = round(float(step["time_s"]) * 10)
+        tick = _tick(step["time_s"])
+        p = at[tick][who]
         x, y, yaw = float(step["x_m"]), float(step["y_m"]), float(step["yaw_rad"])
-        people = at.get(tick, {})
-        if not people:
-            continue
-        who = min(people, key=lambda k: math.hypot(float(people[k]["x_m"]) - x,
-                                                   float(people[k]["y_m"]) - y))
-        p = people[who]
         px, py = float(p["x_m"]), float(p["y_m"])
-        if float(step["min_range_m"]) < math.hypot(px - x, py - y) - float(p["radius_m"]) - 0.02:
-            continue  # a wall
         bearing = math.degrees(math.atan2(py - y, px - x) - yaw)
         errors = []
         for back in (1, 2, 3):
