@@ -97,8 +97,10 @@ std::string Duration(double s) {
 }
 
 // Rewrites a CSV log keeping its header and the rows whose first column (an
-// update or round number) is <= `last`; a missing file is fine.
-absl::Status KeepRowsUpTo(const std::string& path, int64_t last) {
+// update or round number) is <= `last`, and of those whose first column is 0
+// at most the first `max_zero_rows` (if >= 0); a missing file is fine.
+absl::Status KeepRowsUpTo(const std::string& path, int64_t last,
+                          int64_t max_zero_rows = -1) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return absl::OkStatus();
   ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
@@ -110,7 +112,9 @@ absl::Status KeepRowsUpTo(const std::string& path, int64_t last) {
     if (end == std::string::npos) break;  // a torn last line goes too
     const std::string line = text.substr(start, end - start + 1);
     int64_t first = 0;
-    if (header || (absl::SimpleAtoi(line.substr(0, line.find(',')), &first) && first <= last)) {
+    if (header || (absl::SimpleAtoi(line.substr(0, line.find(',')), &first) &&
+                   first <= last &&
+                   (first != 0 || max_zero_rows < 0 || max_zero_rows-- > 0))) {
       kept += line;
     }
     header = false;
@@ -118,6 +122,24 @@ absl::Status KeepRowsUpTo(const std::string& path, int64_t last) {
   }
   if (kept.size() == text.size()) return absl::OkStatus();
   return WriteFileAtomic(path, kept);
+}
+
+// Opens a CSV log for appending. A fresh run's log, or one that a killed
+// run left missing or empty, first gets its header, written to disk at once:
+// a header left in the stream's buffer is lost if the run is killed before
+// its first row is flushed, and the resumed run would append rows with none.
+absl::Status OpenLog(const std::string& path, absl::string_view header,
+                     bool fresh, std::ofstream* out) {
+  std::error_code ec;
+  const bool empty = !std::filesystem::exists(path, ec) ||
+                     std::filesystem::file_size(path, ec) == 0;
+  if (fresh || empty) RETURN_IF_ERROR(WriteFileAtomic(path, std::string(header)));
+  out->open(path, std::ios::out | std::ios::app);
+  if (!*out) {
+    return absl::PermissionDeniedError(
+        absl::StrCat(path, ": cannot open for writing"));
+  }
+  return absl::OkStatus();
 }
 
 class TrainRun {
@@ -132,6 +154,10 @@ class TrainRun {
   absl::Status Resume();
   absl::Status CollectRollout();
   absl::Status Imitation();
+  // The pairs as of `rounds` imitation rounds: one file per round, so that a
+  // kill between a round's pairs and its checkpoint resumes with the pairs
+  // the checkpoint had.
+  std::string PairsPath(int64_t rounds) const;
   absl::Status LoadPairs();
   absl::Status SavePairs() const;
   absl::Status Checkpoint();
@@ -205,26 +231,26 @@ absl::Status TrainRun::Setup() {
     // Rows written after the checkpoint resumed from are redone: drop them,
     // so that every update (and round) appears once.
     RETURN_IF_ERROR(KeepRowsUpTo(JoinPath(opt_.out_dir, "metrics.csv"), state_.updates()));
-    RETURN_IF_ERROR(KeepRowsUpTo(JoinPath(opt_.out_dir, "eval.csv"), state_.updates()));
+    // The imitation rounds' evaluations are the rows of update 0, one per
+    // round done.
+    RETURN_IF_ERROR(KeepRowsUpTo(JoinPath(opt_.out_dir, "eval.csv"),
+                                 state_.updates(), state_.imitation_rounds()));
     RETURN_IF_ERROR(
         KeepRowsUpTo(JoinPath(opt_.out_dir, "imitation.csv"), state_.imitation_rounds()));
   }
-  const auto mode = fresh ? std::ios::trunc : std::ios::app;
-  metrics_.open(JoinPath(opt_.out_dir, "metrics.csv"), std::ios::out | mode);
-  eval_csv_.open(JoinPath(opt_.out_dir, "eval.csv"), std::ios::out | mode);
-  if (!metrics_ || !eval_csv_) {
-    return absl::PermissionDeniedError(
-        absl::StrCat(opt_.out_dir, ": cannot write metrics.csv / eval.csv"));
-  }
-  if (fresh) {
-    metrics_ << "update,env_steps,episodes,wall_s,steps_per_s,mean_return,"
-                "success_rate,collision_rate,timeout_rate,mean_episode_steps,"
-                "stage,policy_loss,value_loss,entropy,approx_kl,clip_fraction,"
-                "explained_variance,grad_norm,rollout_s,update_s,act_s,env_s,"
-                "planner_cpu_s\n";
-    eval_csv_ << "update,env_steps,stage,episodes,success_rate,collision_rate,"
-                 "timeout_rate,mean_return,mean_episode_steps\n";
-  }
+  RETURN_IF_ERROR(OpenLog(JoinPath(opt_.out_dir, "metrics.csv"),
+                          "update,env_steps,episodes,wall_s,steps_per_s,"
+                          "mean_return,success_rate,collision_rate,"
+                          "timeout_rate,mean_episode_steps,stage,policy_loss,"
+                          "value_loss,entropy,approx_kl,clip_fraction,"
+                          "explained_variance,grad_norm,rollout_s,update_s,"
+                          "act_s,env_s,planner_cpu_s\n",
+                          fresh, &metrics_));
+  RETURN_IF_ERROR(OpenLog(JoinPath(opt_.out_dir, "eval.csv"),
+                          "update,env_steps,stage,episodes,success_rate,"
+                          "collision_rate,timeout_rate,mean_return,"
+                          "mean_episode_steps\n",
+                          fresh, &eval_csv_));
   rollout_.Resize(spec_.ppo().rollout_steps_per_env(), vec_->num_envs(),
                   vec_->observation_size(), vec_->action_dim());
   return absl::OkStatus();
@@ -311,6 +337,11 @@ absl::Status TrainRun::CollectRollout() {
   return absl::OkStatus();
 }
 
+std::string TrainRun::PairsPath(int64_t rounds) const {
+  return JoinPath(opt_.out_dir,
+                  absl::StrFormat("imitation_pairs_%04d.bin", rounds));
+}
+
 // The pairs file: magic, pair count and observation size (int64, int32),
 // the observations (float32, row-major), the labels (int32).
 absl::Status TrainRun::SavePairs() const {
@@ -321,11 +352,11 @@ absl::Status TrainRun::SavePairs() const {
   bytes.append(reinterpret_cast<const char*>(&d), sizeof(d));
   bytes.append(reinterpret_cast<const char*>(pair_obs_.data()), pair_obs_.size() * sizeof(float));
   bytes.append(reinterpret_cast<const char*>(pair_labels_.data()), n * sizeof(int32_t));
-  return WriteFileAtomic(JoinPath(opt_.out_dir, "imitation_pairs.bin"), bytes);
+  return WriteFileAtomic(PairsPath(state_.imitation_rounds()), bytes);
 }
 
 absl::Status TrainRun::LoadPairs() {
-  const std::string path = JoinPath(opt_.out_dir, "imitation_pairs.bin");
+  const std::string path = PairsPath(state_.imitation_rounds());
   ASSIGN_OR_RETURN(const std::string bytes, ReadFileToString(path));
   const size_t head = sizeof(kPairsMagic) + sizeof(int64_t) + sizeof(int32_t);
   int64_t n = 0;
@@ -356,15 +387,12 @@ absl::Status TrainRun::Imitation() {
   const learning::ImitationSpec& im = spec_.imitation();
   if (im.rounds() <= state_.imitation_rounds()) return absl::OkStatus();
   const bool fresh_csv = state_.imitation_rounds() == 0;
-  imitation_csv_.open(JoinPath(opt_.out_dir, "imitation.csv"),
-                      std::ios::out | (fresh_csv ? std::ios::trunc : std::ios::app));
-  if (fresh_csv) {
-    imitation_csv_ << "round,beta,env_steps,decisions,labelled,pairs,agreement,"
-                      "episodes,success_rate,collision_rate,stage,bc_loss,"
-                      "bc_accuracy,wall_s\n";
-  } else {
-    RETURN_IF_ERROR(LoadPairs());
-  }
+  RETURN_IF_ERROR(OpenLog(JoinPath(opt_.out_dir, "imitation.csv"),
+                          "round,beta,env_steps,decisions,labelled,pairs,"
+                          "agreement,episodes,success_rate,collision_rate,"
+                          "stage,bc_loss,bc_accuracy,wall_s\n",
+                          fresh_csv, &imitation_csv_));
+  if (!fresh_csv) RETURN_IF_ERROR(LoadPairs());
   const int n = vec_->num_envs(), d = vec_->observation_size();
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::vector<EnvStepInfo> infos;
@@ -432,8 +460,12 @@ absl::Status TrainRun::Imitation() {
                    pair_labels_.size(), st.loss, st.accuracy);
     }
     RETURN_IF_ERROR(SavePairs());
-    RETURN_IF_ERROR(Checkpoint());
+    // As after a PPO update: the evaluation first, so that the checkpoint
+    // holds its outcome; a kill between the two redoes the round.
     if (spec_.eval_every_updates() > 0) RETURN_IF_ERROR(Evaluate().status());
+    RETURN_IF_ERROR(Checkpoint());
+    std::error_code ec;
+    std::filesystem::remove(PairsPath(r), ec);  // the checkpoint has moved on
   }
   for (int e = 0; e < n; ++e) vec_->env(e).SetImitation(false, false);
   return absl::OkStatus();

@@ -75,7 +75,20 @@ for k in 1 2 3; do
   kill_after "$delay" "$train" --spec="$train_spec" --out="$work/train_killed" $flag
 done
 "$train" --spec="$train_spec" --out="$work/train_killed" --resume > /dev/null 2>&1
+# And killed the moment its first checkpoint (update 2) is on disk, before
+# the first evaluation (update 4) has flushed a row to eval.csv: the
+# resumed run must still give eval.csv its header.
+"$train" --spec="$train_spec" --out="$work/train_early" > /dev/null 2>&1 &
+pid=$!
+while kill -0 "$pid" 2> /dev/null &&
+      [ ! -e "$work/train_early/checkpoints/ckpt_00000002.ckpt" ]; do
+  sleep 0.01
+done
+kill -KILL "$pid" 2> /dev/null || true
+wait "$pid" 2> /dev/null || true
+"$train" --spec="$train_spec" --out="$work/train_early" --resume > /dev/null 2>&1
 for f in metrics.csv eval.csv; do
   diff <(without_timing "$work/train_whole/$f") <(without_timing "$work/train_killed/$f")
+  diff <(without_timing "$work/train_whole/$f") <(without_timing "$work/train_early/$f")
 done
-echo "training: killed 3 times, resumed: identical metrics.csv and eval.csv ($(($(wc -l < "$work/train_whole/metrics.csv") - 1)) updates)"
+echo "training: killed 3 times, and once after its first checkpoint, resumed: identical metrics.csv and eval.csv ($(($(wc -l < "$work/train_whole/metrics.csv") - 1)) updates)"

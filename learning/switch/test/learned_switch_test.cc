@@ -6,8 +6,10 @@
 // a local planner's model is refused with a message naming both.
 #include "learning/switch/learned_switch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -247,7 +249,9 @@ TEST_F(LearnedSwitchTest, RefusesAModelForOtherCandidatesOrAPlannerModel) {
 // DAgger from the oracle (ImitationSpec): the oracle rolls both candidates
 // out and labels "sighted" where "blind" would hit a wall; after cloning its
 // labels the policy prefers "sighted", and a run stopped after one round
-// resumes with its pairs for the second.
+// resumes with its pairs for the second -- also when killed after the
+// second round's pairs and evaluation were written but before its
+// checkpoint (emulated), which the resumed run redoes.
 TEST(LearnedSwitchImitationTest, CloningTheOracleLearnsTheCandidateThatDoesNotCollide) {
   learning::TrainSpec spec = Spec();
   learning::ImitationSpec* im = spec.mutable_imitation();
@@ -256,6 +260,8 @@ TEST(LearnedSwitchImitationTest, CloningTheOracleLearnsTheCandidateThatDoesNotCo
   im->set_epochs(20);
   im->set_minibatch_size(64);
   spec.set_total_env_steps(256);  // the round's decisions: no PPO after
+  spec.set_eval_every_updates(1);  // an evaluation after each round
+  spec.set_eval_episodes(2);
   const auto obs = FirstObservations(24);
   TrainOptions opt;
   opt.out_dir = Dir("imitation");
@@ -263,6 +269,13 @@ TEST(LearnedSwitchImitationTest, CloningTheOracleLearnsTheCandidateThatDoesNotCo
   absl::Status s = Train(spec, opt);
   ASSERT_TRUE(s.ok()) << s;
   std::filesystem::copy_file(opt.out_dir + "/policy.pb", opt.out_dir + "/round1.pb");
+  ASSERT_TRUE(WriteFileAtomic(opt.out_dir + "/imitation_pairs_0002.bin", "torn").ok());
+  {
+    std::ofstream e(opt.out_dir + "/eval.csv", std::ios::app);
+    e << "0,512,0,2,0.1234,0,0,0,1\n";
+    std::ofstream i(opt.out_dir + "/imitation.csv", std::ios::app);
+    i << "2,0.5000,512,256,256,999,\n";
+  }
   im->set_rounds(2);
   spec.set_total_env_steps(512);
   opt.resume = true;
@@ -279,6 +292,12 @@ TEST(LearnedSwitchImitationTest, CloningTheOracleLearnsTheCandidateThatDoesNotCo
   EXPECT_EQ(rows[1].rfind("1,1.0000,256,256,256,256,", 0), 0u) << rows[1];
   EXPECT_EQ(rows[2].rfind("2,0.5000,512,256,256,512,", 0), 0u) << rows[2];
   std::cout << *csv;
+  auto eval = ReadFileToString(opt.out_dir + "/eval.csv");
+  ASSERT_TRUE(eval.ok());
+  EXPECT_EQ(std::count(eval->begin(), eval->end(), '\n'), 3) << *eval;
+  EXPECT_EQ(eval->find("0.1234"), std::string::npos) << *eval;
+  EXPECT_FALSE(std::filesystem::exists(opt.out_dir + "/imitation_pairs_0001.bin"));
+  EXPECT_TRUE(std::filesystem::exists(opt.out_dir + "/imitation_pairs_0002.bin"));
   const double after = MeanSightedProbability(opt.out_dir + "/policy.pb", obs);
   EXPECT_GT(after, 0.8) << after;
   absl::StatusOr<learning::CheckpointHeader> h =
