@@ -78,6 +78,7 @@ cc_test(
         ":episode_loop",
         "//perception:costmap",
         "//planning/local/test_support:planner_scene",
+        "//planning/switch:world_lookahead",
         "//proto:spec_conversions",
         "//proto:text_spec",
         "//third_party:gtest_main",

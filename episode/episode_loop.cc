@@ -265,4 +265,31 @@ absl::StatusOr<RolloutOutcome> EpisodeLoop::RollOut(LocalPlanner* planner,
   return out;
 }
 
+absl::StatusOr<ForeseenPeople> EpisodeLoop::ForeseePeople(double horizon_s) {
+  if (calling_ == nullptr) {
+    return absl::FailedPreconditionError(
+        "EpisodeLoop::ForeseePeople: only during a planner call from Step()");
+  }
+  RETURN_IF_ERROR(PrepareScratchWorld());
+  World& w = *scratch_world_;
+  RETURN_IF_ERROR(w.CopyStateFrom(*world_));
+  const int steps = std::max(1, static_cast<int>(std::lround(
+                                    horizon_s / spec_.timing().control_period_s())));
+  ForeseenPeople future;
+  future.period_s = spec_.timing().control_period_s();
+  future.at.reserve(steps + 1);
+  auto record = [&future](const std::vector<DynamicObstacle>& people) {
+    std::vector<Vec2>& at = future.at.emplace_back();
+    at.reserve(people.size());
+    for (const DynamicObstacle& p : people) at.push_back(p.position);
+  };
+  record(*calling_->obstacles);
+  for (int k = 0; k < steps; ++k) {
+    w.Step(Twist{0.0, 0.0});
+    RETURN_IF_ERROR(w.status());
+    record(w.obstacles());
+  }
+  return future;
+}
+
 }  // namespace aio

@@ -110,6 +110,7 @@ class EpisodeLoop : public WorldLookahead {
 
   absl::StatusOr<RolloutOutcome> RollOut(LocalPlanner* planner,
                                          double horizon_s) override;
+  absl::StatusOr<ForeseenPeople> ForeseePeople(double horizon_s) override;
 
  private:
   EpisodeLoop(const proto::ExperimentSpec& spec, const WorldMap* map,

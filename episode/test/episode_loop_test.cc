@@ -1,9 +1,13 @@
 // EpisodeLoop's time limit: fixed, or scaled per episode by the shortest
-// path so that scenes of any size are judged alike.
+// path so that scenes of any size are judged alike; the people's future it
+// foresees for a planner (ForeseePeople) is where they then walk.
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "episode/episode_loop.h"
+#include "planning/switch/world_lookahead.h"
 #include "gtest/gtest.h"
 #include "perception/costmap.h"
 #include "planning/local/test_support/planner_scene.h"
@@ -78,6 +82,64 @@ TEST(EpisodeLoopTest, TimeoutComesAtThePathScaledLimit) {
   }
   EXPECT_EQ((*loop)->tracker().outcome(), EpisodeOutcome::kTimeout);
   EXPECT_NEAR((*loop)->tracker().time_s(), limit, 0.11);
+}
+
+// Stands, and at its first call asks the world where the people will be.
+class ForeseeingProbe : public LocalPlanner {
+ public:
+  ForeseeingProbe() : LocalPlanner("probe", RobotModel()) {}
+  std::unique_ptr<LocalPlanner> Clone() const override {
+    return std::make_unique<ForeseeingProbe>(*this);
+  }
+  std::optional<absl::StatusOr<ForeseenPeople>> foreseen;
+
+ private:
+  LocalPlanResult DoPlan(const LocalPlanInput& input) override {
+    if (!foreseen) foreseen = input.lookahead->ForeseePeople(3.0);
+    return LocalPlanResult();
+  }
+};
+
+TEST(EpisodeLoopTest, ForeseenPeopleWalkAsForeseen) {
+  proto::ExperimentSpec spec;
+  ASSERT_TRUE(ParseTextSpec("", "episode_loop_test", &spec).ok());
+  ResolveSpecDefaults(&spec);
+  const WorldMap map = Room();
+  auto costmap = Costmap::Create(map.grid, spec.perception());
+  ASSERT_TRUE(costmap.ok());
+  auto loop = EpisodeLoop::Create(spec, &map, &*costmap);
+  ASSERT_TRUE(loop.ok());
+  EpisodeLayout layout = Route(6.0);
+  // Two people walking at each other across the room (social forces
+  // between them), both in the robot's way.
+  for (int i = 0; i < 2; ++i) {
+    ObstacleLayout person;
+    person.motion_model = proto::SOCIAL_FORCE;
+    person.speed_mps = 1.0;
+    person.position = Vec2(i == 0 ? 4.0 : 9.0, 2.9 + 0.2 * i);
+    person.waypoints = {Vec2(i == 0 ? 9.0 : 4.0, 3.0), person.position};
+    layout.obstacles.push_back(person);
+  }
+  ASSERT_TRUE((*loop)->Reset(layout, 1).ok());
+  ForeseeingProbe probe;
+  std::vector<std::vector<DynamicObstacle>> walked = {(*loop)->world().obstacles()};
+  for (int k = 0; k < 30; ++k) {
+    ASSERT_TRUE((*loop)->Step(probe).ok());
+    walked.push_back((*loop)->world().obstacles());
+  }
+  ASSERT_TRUE(probe.foreseen.has_value());
+  ASSERT_TRUE(probe.foreseen->ok()) << probe.foreseen->status();
+  const ForeseenPeople& f = **probe.foreseen;
+  EXPECT_DOUBLE_EQ(f.period_s, spec.timing().control_period_s());
+  ASSERT_EQ(f.at.size(), 31u);  // now and 3 s at 10 Hz
+  for (size_t k = 0; k < f.at.size(); ++k) {
+    ASSERT_EQ(f.at[k].size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR((f.at[k][i] - walked[k][i].position).norm(), 0.0, 1e-9)
+          << "period " << k << " person " << i;
+    }
+  }
+  EXPECT_GT((f.at.back()[0] - f.at.front()[0]).norm(), 1.0);  // they walked
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ cc_library(
     name = "world_lookahead",
     hdrs = ["world_lookahead.h"],
     deps = [
+        "//core:geometry",
         "//planning/local:local_planner",
         "//third_party:absl",
     ],

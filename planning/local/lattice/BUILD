@@ -22,6 +22,7 @@ cc_library(
         "//planning/local:local_planner_registry",
         "//planning/local/common:path_window",
         "//planning/local/common:people_prediction",
+        "//planning/switch:world_lookahead",
         "//proto:local_planner_config_cc_proto",
         "//third_party:absl",
     ],
@@ -34,6 +35,7 @@ cc_test(
         ":lattice_planner",
         "//planning/local/straight_line:straight_line_planner",
         "//planning/local/test_support:planner_scene",
+        "//planning/switch:world_lookahead",
         "//third_party:gtest_main",
     ],
 )

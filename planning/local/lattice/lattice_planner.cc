@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <tuple>
 
@@ -10,6 +11,7 @@
 #include "planning/local/common/path_window.h"
 #include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
+#include "planning/switch/world_lookahead.h"
 
 namespace aio {
 namespace {
@@ -18,6 +20,8 @@ namespace {
 constexpr int kMaxRouteSide = 500;
 // People slower than this block the route grid (the heuristic) as walls.
 constexpr double kStandingMps = 0.1;
+// Simulate's hard_s when people's margins are hard limits all the way.
+constexpr double kAlwaysHard = std::numeric_limits<double>::infinity();
 
 double Sq(double x) { return x * x; }
 
@@ -100,6 +104,8 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.fallback_survive_s() >= 0.0, "fallback_survive_s",
                        c.fallback_survive_s(), ">= 0"),
+      CheckConfigField(kName, c.escape_hard_s() >= 0.0, "escape_hard_s",
+                       c.escape_hard_s(), ">= 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -209,7 +215,7 @@ double LatticePlanner::Heuristic(double x, double y) const {
 }
 
 bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v_cmd,
-                              double w_cmd, const std::vector<int>& near, bool escaping,
+                              double w_cmd, const std::vector<int>& near, double hard_s,
                               Node* to) const {
   const int substeps = config_.substeps();
   const double h = config_.step_s() / substeps;
@@ -280,7 +286,7 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
       if (d2 >= Sq(radii + margin + band)) continue;
       const double gap = std::sqrt(d2) - radii;
       if (!people_[q].doubt && gap < margin && gap < std::sqrt(prev_d2) - radii - 1e-9) {
-        if (!escaping) return false;
+        if (t <= hard_s) return false;
         cost += config_.escape_weight() * h * (1.0 + (margin - gap) / 0.1);
       }
       const double depth = margin + band - gap;
@@ -318,7 +324,7 @@ std::vector<std::pair<double, double>> LatticePlanner::Commands(
 
 LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
                                                     const LocalPlanInput& input,
-                                                    int steps, bool escaping) {
+                                                    int steps, double hard_s) {
   const RobotModel& r = robot();
   const int substeps = config_.substeps();
   const double bin = 2.0 * M_PI / config_.heading_bins();
@@ -379,7 +385,7 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
     }
     for (const auto& [v_cmd, w_cmd] : commands_) {
       Node child{};
-      if (!Simulate(costmap, node, v_cmd, w_cmd, near, escaping, &child)) continue;
+      if (!Simulate(costmap, node, v_cmd, w_cmd, near, hard_s, &child)) continue;
       child.parent = index;
       if (index == 0 && has_last_command_) {
         child.g += config_.switch_weight() *
@@ -435,7 +441,7 @@ int LatticePlanner::FollowLastPlan(const Costmap& costmap, double time_s, int st
   for (int k = 0; k < steps; ++k) {
     const auto& [v_cmd, w_cmd] = last_plan_[std::min<size_t>(k, last_plan_.size() - 1)];
     Node next{};
-    if (!Simulate(costmap, nodes_[at], v_cmd, w_cmd, everyone, /*escaping=*/false, &next)) {
+    if (!Simulate(costmap, nodes_[at], v_cmd, w_cmd, everyone, kAlwaysHard, &next)) {
       return -1;
     }
     next.parent = at;
@@ -474,9 +480,26 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   prediction_.SetMap(&costmap);
   std::vector<PeoplePrediction::Track>& tracks = tracks_;
   tracks.clear();
+  // foresee_people: the true future, when the world can tell it.
+  std::optional<ForeseenPeople> future;
+  if (config_.foresee_people() && input.lookahead != nullptr) {
+    absl::StatusOr<ForeseenPeople> f =
+        input.lookahead->ForeseePeople(config_.horizon_s());
+    if (f.ok() && !f->at.empty() && f->at.front().size() == all.size()) {
+      future = *std::move(f);
+    }
+  }
   for (int q : kept) {
     bool foreseen = false;
-    tracks.push_back(prediction_.Predict(all, q, &foreseen));
+    if (future) {
+      PeoplePrediction::Track& track = tracks.emplace_back();
+      for (size_t k = 0; k < future->at.size(); ++k) {
+        track.push_back({k * future->period_s, future->at[k][q]});
+      }
+      foreseen = true;
+    } else {
+      tracks.push_back(prediction_.Predict(all, q, &foreseen));
+    }
     const double speed = all[q].velocity.norm();
     // Standing for the robot: taken to stand on (not to walk as before).
     const bool nudged = nudging_ && speed < config_.nudge_speed_mps();
@@ -516,8 +539,13 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   int best = -1;
   SearchResult search;
   bool followed = false;
-  for (bool escaping : {false, true}) {
-    search = Search(costmap, input, steps, escaping);
+  // (escape_hard_s: in between, hard for that long and costs beyond.)
+  std::vector<double> hard_for = {kAlwaysHard};
+  if (config_.escape_hard_s() > 0.0) hard_for.push_back(config_.escape_hard_s());
+  hard_for.push_back(-1.0);
+  for (size_t level = 0; level < hard_for.size(); ++level) {
+    const bool escaping = level > 0, last = level + 1 == hard_for.size();
+    search = Search(costmap, input, steps, hard_for[level]);
     best = search.best;
     escaping_ = escaping;
     if (best > 0 && search.complete) break;
@@ -529,7 +557,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
         break;
       }
     }
-    if (best > 0 && (escaping || search.budget_spent || !config_.escape_dead_ends())) break;
+    if (best > 0 && (last || search.budget_spent || !config_.escape_dead_ends())) break;
   }
   LocalPlanResult result;
   result.iterations = search.expansions;

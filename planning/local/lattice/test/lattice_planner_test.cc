@@ -3,16 +3,19 @@
 // they will be, passes a door twice its width, comes closer to someone
 // standing in its way when held up (nudge_after_s), follows a path that
 // ends short of the goal (a refuge to give way in), out of budget keeps to
-// states that stay clear (fallback_survive_s), and is deterministic.
+// states that stay clear (fallback_survive_s), plans round the people's
+// true future when told it (foresee_people), and is deterministic.
 
 #include "planning/local/lattice/lattice_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include "gtest/gtest.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/local/test_support/planner_scene.h"
+#include "planning/switch/world_lookahead.h"
 
 namespace aio {
 namespace {
@@ -298,6 +301,67 @@ TEST(LatticePlannerTest, WatchingWhileIdleRemembersAsDriving) {
   // One that saw nothing before plans another way (it does not know where
   // the person turns).
   EXPECT_FALSE(test_support::SameTrajectory(a->trajectory, c->trajectory));
+}
+
+// A world that foresees one person stepping out of the way, sideways at
+// 1 m/s, from where they stand now.
+class SteppingAside : public WorldLookahead {
+ public:
+  explicit SteppingAside(Vec2 from) : from_(from) {}
+  absl::StatusOr<RolloutOutcome> RollOut(LocalPlanner*, double) override {
+    return absl::UnimplementedError("not here");
+  }
+  absl::StatusOr<ForeseenPeople> ForeseePeople(double horizon_s) override {
+    ForeseenPeople f;
+    f.period_s = 0.1;
+    for (int k = 0; k * f.period_s <= horizon_s + 1e-9; ++k) {
+      f.at.push_back({from_ + Vec2(0.0, std::min(3.0, k * f.period_s))});
+    }
+    return f;
+  }
+
+ private:
+  Vec2 from_;
+};
+
+// Someone standing 0.8 m ahead on the straight way: predicted to stand on,
+// the robot does not drive straight at them; told they are about to step
+// aside (foresee_people), it drives on at full speed.
+TEST(LatticePlannerTest, ForeseeingPeopleDrivesOnWhereTheyWillHaveGone) {
+  OccupancyGrid grid = test_support::MakeEmptyGrid(100, 60, 0.1, true);
+  absl::StatusOr<PlannerScene> scene =
+      test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0});
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  scene->velocity = {RobotModel().v_max_mps, 0.0};
+  DynamicObstacle person;
+  person.position = Vec2(1.8, 3.0);
+  person.radius = 0.3;
+  scene->obstacles = {person};
+  scene->Rescan();
+  SteppingAside world(person.position);
+  LocalPlanInput input = scene->Input();
+  input.lookahead = &world;
+
+  std::unique_ptr<LocalPlanner> predicting = MakeLattice();
+  absl::StatusOr<LocalPlanResult> r = predicting->Plan(input);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_FALSE(r->command.v > 0.9 * RobotModel().v_max_mps &&
+               std::abs(r->command.w) < 1e-6)
+      << r->command.v << " " << r->command.w;
+
+  planning::LatticeConfig config;
+  config.set_foresee_people(true);
+  std::unique_ptr<LocalPlanner> foreseeing = MakeLattice(config);
+  r = foreseeing->Plan(input);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_NEAR(r->command.v, RobotModel().v_max_mps, 1e-9);
+  EXPECT_NEAR(r->command.w, 0.0, 1e-9);
+  // Without a world to ask, it predicts as before.
+  input.lookahead = nullptr;
+  r = MakeLattice(config)->Plan(input);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_FALSE(r->command.v > 0.9 * RobotModel().v_max_mps &&
+               std::abs(r->command.w) < 1e-6);
 }
 
 TEST(LatticePlannerTest, SameInputSameCommandAndCopiesAgree) {
