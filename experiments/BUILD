@@ -346,3 +346,36 @@ sh_test(
     ],
     tags = ["exclusive"],
 )
+
+# How far the people's predicted walks are from where they then walk.
+cc_binary(
+    name = "prediction_error",
+    srcs = ["prediction_error_main.cc"],
+    data = ["//data:arena_eval"],
+    deps = [
+        ":experiment_runner",
+        "//core:file_io",
+        "//core:process_setup",
+        "//core:status_macros",
+        "//episode:episode_loop",
+        "//perception:costmap",
+        "//planning/local/common:people_prediction",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:spec_conversions",
+        "//proto:text_spec",
+        "//sim:world_map",
+        "//third_party:absl",
+        "//third_party:absl_flags",
+    ],
+)
+
+sh_test(
+    name = "prediction_error_test",
+    srcs = ["test/prediction_error_test.sh"],
+    args = ["$(location :prediction_error)"],
+    data = [
+        ":prediction_error",
+        "specs/arena_eval_aio_fast.textproto",
+        "//data:arena_eval",
+    ],
+)

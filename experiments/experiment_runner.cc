@@ -65,7 +65,7 @@ absl::StatusOr<std::vector<PreparedWorld>> PrepareWorlds(
   for (int w = 0; w < spec.worlds_size(); ++w) {
     PreparedWorld pw;
     ASSIGN_OR_RETURN(pw.map, BuildWorldMap(spec.worlds(w), spec,
-                                           SplitMix64(spec.seed() ^ (w + 1))));
+                                           WorldMapSeed(spec.seed(), w)));
     ASSIGN_OR_RETURN(Costmap costmap,
                      Costmap::Create(pw.map.grid, spec.perception()));
     pw.costmap = std::make_unique<Costmap>(std::move(costmap));
@@ -107,6 +107,10 @@ absl::StatusOr<std::vector<EpisodeRow>> ReadPartial(const std::string& path) {
 }
 
 }  // namespace
+
+uint64_t WorldMapSeed(uint64_t spec_seed, int world_index) {
+  return SplitMix64(spec_seed ^ (world_index + 1));
+}
 
 uint64_t EpisodeSeed(uint64_t spec_seed, int world_index, int episode) {
   return SplitMix64(SplitMix64(spec_seed) ^

@@ -47,6 +47,8 @@ struct RunOptions {
 };
 
 uint64_t EpisodeSeed(uint64_t spec_seed, int world_index, int episode);
+// The seed world w's map is built with (BuildWorldMap; generated maps).
+uint64_t WorldMapSeed(uint64_t spec_seed, int world_index);
 
 // The checks RunExperiment makes before it runs anything (ranges, at least
 // one world and planner, every planner accepted by its factory), for callers

@@ -85,6 +85,7 @@ cc_library(
     visibility = [
         "//planning/local:__subpackages__",
         "//planning/navigation:__subpackages__",
+        "//experiments:__pkg__",  # prediction_error
     ],
     deps = [
         "//core:geometry",
