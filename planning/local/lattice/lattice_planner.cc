@@ -20,8 +20,6 @@ namespace {
 constexpr int kMaxRouteSide = 500;
 // People slower than this block the route grid (the heuristic) as walls.
 constexpr double kStandingMps = 0.1;
-// Simulate's hard_s when people's margins are hard limits all the way.
-constexpr double kAlwaysHard = std::numeric_limits<double>::infinity();
 
 double Sq(double x) { return x * x; }
 
@@ -104,8 +102,6 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.fallback_survive_s() >= 0.0, "fallback_survive_s",
                        c.fallback_survive_s(), ">= 0"),
-      CheckConfigField(kName, c.escape_hard_s() >= 0.0, "escape_hard_s",
-                       c.escape_hard_s(), ">= 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -215,7 +211,7 @@ double LatticePlanner::Heuristic(double x, double y) const {
 }
 
 bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v_cmd,
-                              double w_cmd, const std::vector<int>& near, double hard_s,
+                              double w_cmd, const std::vector<int>& near, bool escaping,
                               Node* to) const {
   const int substeps = config_.substeps();
   const double h = config_.step_s() / substeps;
@@ -286,7 +282,7 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
       if (d2 >= Sq(radii + margin + band)) continue;
       const double gap = std::sqrt(d2) - radii;
       if (!people_[q].doubt && gap < margin && gap < std::sqrt(prev_d2) - radii - 1e-9) {
-        if (t <= hard_s) return false;
+        if (!escaping) return false;
         cost += config_.escape_weight() * h * (1.0 + (margin - gap) / 0.1);
       }
       const double depth = margin + band - gap;
@@ -324,7 +320,7 @@ std::vector<std::pair<double, double>> LatticePlanner::Commands(
 
 LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
                                                     const LocalPlanInput& input,
-                                                    int steps, double hard_s) {
+                                                    int steps, bool escaping) {
   const RobotModel& r = robot();
   const int substeps = config_.substeps();
   const double bin = 2.0 * M_PI / config_.heading_bins();
@@ -385,7 +381,7 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
     }
     for (const auto& [v_cmd, w_cmd] : commands_) {
       Node child{};
-      if (!Simulate(costmap, node, v_cmd, w_cmd, near, hard_s, &child)) continue;
+      if (!Simulate(costmap, node, v_cmd, w_cmd, near, escaping, &child)) continue;
       child.parent = index;
       if (index == 0 && has_last_command_) {
         child.g += config_.switch_weight() *
@@ -441,7 +437,7 @@ int LatticePlanner::FollowLastPlan(const Costmap& costmap, double time_s, int st
   for (int k = 0; k < steps; ++k) {
     const auto& [v_cmd, w_cmd] = last_plan_[std::min<size_t>(k, last_plan_.size() - 1)];
     Node next{};
-    if (!Simulate(costmap, nodes_[at], v_cmd, w_cmd, everyone, kAlwaysHard, &next)) {
+    if (!Simulate(costmap, nodes_[at], v_cmd, w_cmd, everyone, /*escaping=*/false, &next)) {
       return -1;
     }
     next.parent = at;
@@ -539,13 +535,8 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   int best = -1;
   SearchResult search;
   bool followed = false;
-  // (escape_hard_s: in between, hard for that long and costs beyond.)
-  std::vector<double> hard_for = {kAlwaysHard};
-  if (config_.escape_hard_s() > 0.0) hard_for.push_back(config_.escape_hard_s());
-  hard_for.push_back(-1.0);
-  for (size_t level = 0; level < hard_for.size(); ++level) {
-    const bool escaping = level > 0, last = level + 1 == hard_for.size();
-    search = Search(costmap, input, steps, hard_for[level]);
+  for (bool escaping : {false, true}) {
+    search = Search(costmap, input, steps, escaping);
     best = search.best;
     escaping_ = escaping;
     if (best > 0 && search.complete) break;
@@ -557,7 +548,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
         break;
       }
     }
-    if (best > 0 && (last || search.budget_spent || !config_.escape_dead_ends())) break;
+    if (best > 0 && (escaping || search.budget_spent || !config_.escape_dead_ends())) break;
   }
   LocalPlanResult result;
   result.iterations = search.expansions;

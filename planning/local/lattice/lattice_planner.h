@@ -104,11 +104,10 @@ class LatticePlanner : public LocalPlanner {
   // Fills the route field (metres to the target round the walls).
   void BuildRoute(const Costmap& costmap, const Vec2& from, const Vec2& target);
   double Heuristic(double x, double y) const;
-  // Simulates `command` from `from`; false when it breaks a hard limit.
-  // A person's margin is one up to `hard_s` ahead (infinity: always) and a
-  // cost (escape_weight) beyond.
+  // Simulates `command` from `from`; false when it breaks a hard limit
+  // (escaping: a person's margin is a cost, escape_weight, not a limit).
   bool Simulate(const Costmap& costmap, const Node& from, double v_cmd, double w_cmd,
-                const std::vector<int>& near, double hard_s, Node* to) const;
+                const std::vector<int>& near, bool escaping, Node* to) const;
   struct SearchResult {
     int best = -1;         // -1: none, 0: the root alone
     int expansions = 0;
@@ -117,7 +116,7 @@ class LatticePlanner : public LocalPlanner {
   };
   // A* over nodes_ from the robot's state.
   SearchResult Search(const Costmap& costmap, const LocalPlanInput& input, int steps,
-                      double hard_s);
+                      bool escaping);
   // The last call's commands (last_plan_) from the robot's state, appended
   // to nodes_: the last node when the way holds to the target or the
   // horizon (a shorter way runs on with its last command), else -1.
