@@ -216,15 +216,20 @@ absl::Status EpisodeLoop::PrepareScratchWorld() {
   return absl::OkStatus();
 }
 
-absl::StatusOr<RolloutOutcome> EpisodeLoop::RollOut(LocalPlanner* planner,
-                                                    double horizon_s) {
+absl::StatusOr<World*> EpisodeLoop::ScratchCopy(absl::string_view caller) {
   if (calling_ == nullptr) {
-    return absl::FailedPreconditionError(
-        "EpisodeLoop::RollOut: only during a planner call from Step()");
+    return absl::FailedPreconditionError(absl::StrCat(
+        "EpisodeLoop::", caller, ": only during a planner call from Step()"));
   }
   RETURN_IF_ERROR(PrepareScratchWorld());
-  World& w = *scratch_world_;
-  RETURN_IF_ERROR(w.CopyStateFrom(*world_));
+  RETURN_IF_ERROR(scratch_world_->CopyStateFrom(*world_));
+  return scratch_world_.get();
+}
+
+absl::StatusOr<RolloutOutcome> EpisodeLoop::RollOut(LocalPlanner* planner,
+                                                    double horizon_s) {
+  ASSIGN_OR_RETURN(World* const scratch, ScratchCopy("RollOut"));
+  World& w = *scratch;
   scratch_nav_->CopyStateFrom(*nav_);
   EpisodeTracker tracker = *tracker_;
   const Path2 path = *calling_->global_path;
@@ -266,13 +271,8 @@ absl::StatusOr<RolloutOutcome> EpisodeLoop::RollOut(LocalPlanner* planner,
 }
 
 absl::StatusOr<ForeseenPeople> EpisodeLoop::ForeseePeople(double horizon_s) {
-  if (calling_ == nullptr) {
-    return absl::FailedPreconditionError(
-        "EpisodeLoop::ForeseePeople: only during a planner call from Step()");
-  }
-  RETURN_IF_ERROR(PrepareScratchWorld());
-  World& w = *scratch_world_;
-  RETURN_IF_ERROR(w.CopyStateFrom(*world_));
+  ASSIGN_OR_RETURN(World* const scratch, ScratchCopy("ForeseePeople"));
+  World& w = *scratch;
   const int steps = std::max(1, static_cast<int>(std::lround(
                                     horizon_s / spec_.timing().control_period_s())));
   ForeseenPeople future;

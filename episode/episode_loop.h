@@ -119,6 +119,9 @@ class EpisodeLoop : public WorldLookahead {
   void RecordDriver(absl::string_view driver);
   double EpisodeTimeLimit(const EpisodeLayout& layout) const;
   absl::Status PrepareScratchWorld();
+  // The scratch world, prepared and set to the current state; only during
+  // a planner call from Step() (FailedPrecondition naming `caller`).
+  absl::StatusOr<World*> ScratchCopy(absl::string_view caller);
 
   proto::ExperimentSpec spec_;
   const WorldMap* map_;

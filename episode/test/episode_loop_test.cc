@@ -32,19 +32,35 @@ EpisodeLayout Route(double length_m) {
   return layout;
 }
 
-double LimitFor(const std::string& timing, double route_m) {
+// An episode loop in Room() under the spec `text` (its defaults resolved);
+// the loop points into it, so it stays where it is made.
+struct RoomLoop {
   proto::ExperimentSpec spec;
-  EXPECT_TRUE(ParseTextSpec("timing { " + timing + " } robot { v_max_mps: 0.5 }",
-                            "episode_loop_test", &spec)
-                  .ok());
-  ResolveSpecDefaults(&spec);
-  const WorldMap map = Room();
-  auto costmap = Costmap::Create(map.grid, spec.perception());
-  EXPECT_TRUE(costmap.ok());
-  auto loop = EpisodeLoop::Create(spec, &map, &*costmap);
+  WorldMap map = Room();
+  std::optional<Costmap> costmap;
+  std::unique_ptr<EpisodeLoop> loop;
+};
+std::unique_ptr<RoomLoop> MakeRoomLoop(const std::string& text) {
+  auto r = std::make_unique<RoomLoop>();
+  EXPECT_TRUE(ParseTextSpec(text, "episode_loop_test", &r->spec).ok()) << text;
+  ResolveSpecDefaults(&r->spec);
+  absl::StatusOr<Costmap> costmap = Costmap::Create(r->map.grid, r->spec.perception());
+  EXPECT_TRUE(costmap.ok()) << costmap.status();
+  if (!costmap.ok()) return r;
+  r->costmap = *std::move(costmap);
+  absl::StatusOr<std::unique_ptr<EpisodeLoop>> loop =
+      EpisodeLoop::Create(r->spec, &r->map, &*r->costmap);
   EXPECT_TRUE(loop.ok()) << loop.status();
-  EXPECT_TRUE((*loop)->Reset(Route(route_m), 1).ok());
-  return (*loop)->time_limit_s();
+  if (loop.ok()) r->loop = *std::move(loop);
+  return r;
+}
+
+double LimitFor(const std::string& timing, double route_m) {
+  const std::unique_ptr<RoomLoop> r =
+      MakeRoomLoop("timing { " + timing + " } robot { v_max_mps: 0.5 }");
+  if (r->loop == nullptr) return -1.0;
+  EXPECT_TRUE(r->loop->Reset(Route(route_m), 1).ok());
+  return r->loop->time_limit_s();
 }
 
 TEST(EpisodeLoopTest, FixedTimeLimitByDefault) {
@@ -62,26 +78,20 @@ TEST(EpisodeLoopTest, PathScaledTimeLimitGrowsWithTheRoute) {
 }
 
 TEST(EpisodeLoopTest, TimeoutComesAtThePathScaledLimit) {
-  proto::ExperimentSpec spec;
-  ASSERT_TRUE(ParseTextSpec(
-      "timing { time_limit_path_factor: 0.1 time_limit_floor_s: 1 }",
-      "episode_loop_test", &spec).ok());
-  ResolveSpecDefaults(&spec);
-  const WorldMap map = Room();
-  auto costmap = Costmap::Create(map.grid, spec.perception());
-  ASSERT_TRUE(costmap.ok());
-  auto loop = EpisodeLoop::Create(spec, &map, &*costmap);
-  ASSERT_TRUE(loop.ok());
-  ASSERT_TRUE((*loop)->Reset(Route(6.0), 1).ok());
-  const double limit = (*loop)->time_limit_s();  // 1 + 0.1 * 6 / 0.3 = 3 s
+  const std::unique_ptr<RoomLoop> r =
+      MakeRoomLoop("timing { time_limit_path_factor: 0.1 time_limit_floor_s: 1 }");
+  ASSERT_NE(r->loop, nullptr);
+  EpisodeLoop* loop = r->loop.get();
+  ASSERT_TRUE(loop->Reset(Route(6.0), 1).ok());
+  const double limit = loop->time_limit_s();  // 1 + 0.1 * 6 / 0.3 = 3 s
   EXPECT_NEAR(limit, 3.0, 0.1);
   int steps = 0;
-  while (!(*loop)->done() && steps < 1000) {
-    (*loop)->Act(Twist{0.0, 0.0});  // standing still
+  while (!loop->done() && steps < 1000) {
+    loop->Act(Twist{0.0, 0.0});  // standing still
     ++steps;
   }
-  EXPECT_EQ((*loop)->tracker().outcome(), EpisodeOutcome::kTimeout);
-  EXPECT_NEAR((*loop)->tracker().time_s(), limit, 0.11);
+  EXPECT_EQ(loop->tracker().outcome(), EpisodeOutcome::kTimeout);
+  EXPECT_NEAR(loop->tracker().time_s(), limit, 0.11);
 }
 
 // Stands, and at its first call asks the world where the people will be.
@@ -101,14 +111,9 @@ class ForeseeingProbe : public LocalPlanner {
 };
 
 TEST(EpisodeLoopTest, ForeseenPeopleWalkAsForeseen) {
-  proto::ExperimentSpec spec;
-  ASSERT_TRUE(ParseTextSpec("", "episode_loop_test", &spec).ok());
-  ResolveSpecDefaults(&spec);
-  const WorldMap map = Room();
-  auto costmap = Costmap::Create(map.grid, spec.perception());
-  ASSERT_TRUE(costmap.ok());
-  auto loop = EpisodeLoop::Create(spec, &map, &*costmap);
-  ASSERT_TRUE(loop.ok());
+  const std::unique_ptr<RoomLoop> r = MakeRoomLoop("");
+  ASSERT_NE(r->loop, nullptr);
+  EpisodeLoop* loop = r->loop.get();
   EpisodeLayout layout = Route(6.0);
   // Two people walking at each other across the room (social forces
   // between them), both in the robot's way.
@@ -120,17 +125,17 @@ TEST(EpisodeLoopTest, ForeseenPeopleWalkAsForeseen) {
     person.waypoints = {Vec2(i == 0 ? 9.0 : 4.0, 3.0), person.position};
     layout.obstacles.push_back(person);
   }
-  ASSERT_TRUE((*loop)->Reset(layout, 1).ok());
+  ASSERT_TRUE(loop->Reset(layout, 1).ok());
   ForeseeingProbe probe;
-  std::vector<std::vector<DynamicObstacle>> walked = {(*loop)->world().obstacles()};
+  std::vector<std::vector<DynamicObstacle>> walked = {loop->world().obstacles()};
   for (int k = 0; k < 30; ++k) {
-    ASSERT_TRUE((*loop)->Step(probe).ok());
-    walked.push_back((*loop)->world().obstacles());
+    ASSERT_TRUE(loop->Step(probe).ok());
+    walked.push_back(loop->world().obstacles());
   }
   ASSERT_TRUE(probe.foreseen.has_value());
   ASSERT_TRUE(probe.foreseen->ok()) << probe.foreseen->status();
   const ForeseenPeople& f = **probe.foreseen;
-  EXPECT_DOUBLE_EQ(f.period_s, spec.timing().control_period_s());
+  EXPECT_DOUBLE_EQ(f.period_s, r->spec.timing().control_period_s());
   ASSERT_EQ(f.at.size(), 31u);  // now and 3 s at 10 Hz
   for (size_t k = 0; k < f.at.size(); ++k) {
     ASSERT_EQ(f.at[k].size(), 2u);
