@@ -102,8 +102,6 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.fallback_survive_s() >= 0.0, "fallback_survive_s",
                        c.fallback_survive_s(), ">= 0"),
-      CheckConfigField(kName, c.unforeseen_margin_growth_mps() >= 0.0,
-                       "unforeseen_margin_growth_mps", c.unforeseen_margin_growth_mps(), ">= 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -271,11 +269,11 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
       gone = 0.0;
     }
     const double band = config_.person_clearance_m() + config_.clearance_growth_mps() * t;
+    const double growth = std::min(config_.margin_growth_mps() * t, growth_cap);
     const Vec2* at = predicted_.data() + (sample0 + s) * num_people;
     for (size_t n = 0; n < count; ++n) {
       const int q = near[n];
-      const double margin =
-          people_[q].margin + std::min(people_[q].growth_mps * t, growth_cap);
+      const double margin = people_[q].margin + growth;
       const double d2 = Sq(x - at[q].x()) + Sq(y - at[q].y());
       const double radii = people_[q].radius + robot().radius_m;
       const double prev_d2 = last_d2[n];
@@ -350,8 +348,6 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
   int& expansions = result.expansions;
   std::vector<int> near;
   const double reach = r.v_max_mps * config_.step_s();
-  const double max_growth_mps =
-      std::max(config_.margin_growth_mps(), config_.unforeseen_margin_growth_mps());
   while (!open.empty()) {
     const auto [f, unused, index] = open.top();
     open.pop();
@@ -371,7 +367,8 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
     const int sample0 = node.k * substeps;
     const double t_end = (node.k + 1) * config_.step_s();
     const double band = config_.person_margin_m() +
-                        std::min(max_growth_mps * t_end, config_.person_clearance_m()) +
+                        std::min(config_.margin_growth_mps() * t_end,
+                                 config_.person_clearance_m()) +
                         config_.person_clearance_m() +
                         config_.clearance_growth_mps() * t_end;
     for (size_t q = 0; q < people_.size(); ++q) {
@@ -503,11 +500,8 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
     // Standing for the robot: taken to stand on (not to walk as before).
     const bool nudged = nudging_ && speed < config_.nudge_speed_mps();
     if (nudged) tracks.back() = {{0.0, all[q].position}};
-    const double growth = !foreseen && !nudged && config_.unforeseen_margin_growth_mps() > 0.0
-                              ? config_.unforeseen_margin_growth_mps()
-                              : config_.margin_growth_mps();
     people_.push_back({all[q].radius, speed,
-                       nudged ? config_.nudge_margin_m() : config_.person_margin_m(), growth,
+                       nudged ? config_.nudge_margin_m() : config_.person_margin_m(),
                        nudged ? 0.0 : 1.0});
     // Walking, their turn not foreseen: they may walk back from now on.
     if (config_.unforeseen_turn_weight() > 0.0 && !foreseen &&
@@ -515,8 +509,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
       const double hold = config_.prediction_s();
       tracks.push_back({{0.0, all[q].position}, {hold, all[q].position - hold * all[q].velocity}});
       people_.push_back({all[q].radius, speed, config_.person_margin_m(),
-                         config_.margin_growth_mps(), config_.unforeseen_turn_weight(),
-                         /*doubt=*/true});
+                         config_.unforeseen_turn_weight(), /*doubt=*/true});
     }
   }
   const int samples = steps * substeps + 1;

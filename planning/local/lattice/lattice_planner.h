@@ -82,7 +82,6 @@ class LatticePlanner : public LocalPlanner {
     double radius;
     double speed;
     double margin;        // person_margin_m, or nudge_margin_m when nudging
-    double growth_mps;    // the margin's growth per second ahead
     double weight = 1.0;  // of the band's cost
     bool doubt = false;   // a second guess at where they go: never a limit
   };

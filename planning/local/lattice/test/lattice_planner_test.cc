@@ -3,9 +3,8 @@
 // they will be, passes a door twice its width, comes closer to someone
 // standing in its way when held up (nudge_after_s), follows a path that
 // ends short of the goal (a refuge to give way in), out of budget keeps to
-// states that stay clear (fallback_survive_s), keeps further from people
-// first seen (unforeseen_margin_growth_mps), plans round the people's true
-// future when told it (foresee_people), and is deterministic.
+// states that stay clear (fallback_survive_s), plans round the people's
+// true future when told it (foresee_people), and is deterministic.
 
 #include "planning/local/lattice/lattice_planner.h"
 
@@ -302,36 +301,6 @@ TEST(LatticePlannerTest, WatchingWhileIdleRemembersAsDriving) {
   // One that saw nothing before plans another way (it does not know where
   // the person turns).
   EXPECT_FALSE(test_support::SameTrajectory(a->trajectory, c->trajectory));
-}
-
-// Someone walking at the robot at 1 m/s on a line 0.85 m to its side
-// (0.25 m between the discs as they pass, beyond the margin): with the
-// margin round people first seen growing (unforeseen_margin_growth_mps)
-// the robot passes them further off; the goal is reached either way.
-double PassingClearance(const planning::LatticeConfig& config) {
-  OccupancyGrid grid = test_support::MakeEmptyGrid(140, 60, 0.1, true);
-  absl::StatusOr<PlannerScene> scene =
-      test_support::MakeScene(grid, {1.0, 3.0, 0.0}, {12.0, 3.0, 0.0});
-  EXPECT_TRUE(scene.ok()) << scene.status();
-  if (!scene.ok()) return -1.0;
-  DynamicObstacle person;
-  person.position = Vec2(9.0, 3.85);
-  person.velocity = Vec2(-1.0, 0.0);
-  scene->obstacles = {person};
-  scene->Rescan();
-  std::unique_ptr<LocalPlanner> lattice = MakeLattice(config);
-  const Drive d = DriveToGoal(lattice.get(), &*scene, 500);
-  EXPECT_LT(d.goal_distance_m, 0.3);
-  return d.min_person_m;
-}
-
-TEST(LatticePlannerTest, KeepsFurtherFromPeopleFirstSeenWithAGrowingMargin) {
-  const double plain = PassingClearance(planning::LatticeConfig());
-  planning::LatticeConfig config;
-  config.set_unforeseen_margin_growth_mps(0.3);
-  const double wary = PassingClearance(config);
-  EXPECT_GT(plain, 0.15);
-  EXPECT_GT(wary, plain + 0.05) << plain;
 }
 
 // A world that foresees one person stepping out of the way, sideways at
