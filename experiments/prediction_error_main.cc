@@ -24,7 +24,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -58,7 +57,7 @@ ABSL_FLAG(double, sample_every_s, 0.5, "a prediction of everyone this often");
 ABSL_FLAG(double, max_time_s, 120.0, "seconds of each episode watched");
 ABSL_FLAG(double, hold_s, 6.0, "PeoplePrediction hold_s (lattice prediction_s)");
 ABSL_FLAG(std::string, out, "", "CSV of the table's rows (optional)");
-ABSL_FLAG(double, turn_s, 1.0, "constant_turn: seconds of turning");
+ABSL_FLAG(double, turn_s, 0.5, "constant_turn: seconds of turning");
 
 namespace aio {
 namespace {
@@ -73,11 +72,17 @@ const Predictor kPredictors[] = {
     {"turns", true, true, false},
     {"lattice", true, true, true},
 };
+constexpr int kNumPredictors = static_cast<int>(std::size(kPredictors));
+// The table's rows: the predictors, then the lattice's split, then the
+// constant turn rate.
 constexpr int kLattice = 3;
-const char* const kRowNames[] = {"constant_velocity", "cv_walls", "turns", "lattice",
-                                 "lattice_foreseen", "lattice_unforeseen", "constant_turn"};
-constexpr int kRows = 7;
-constexpr int kConstantTurn = 6;
+constexpr int kLatticeForeseen = kNumPredictors, kLatticeUnforeseen = kNumPredictors + 1,
+              kConstantTurn = kNumPredictors + 2, kRows = kNumPredictors + 3;
+const char* RowName(int row) {
+  if (row < kNumPredictors) return kPredictors[row].name;
+  if (row == kLatticeForeseen) return "lattice_foreseen";
+  return row == kLatticeUnforeseen ? "lattice_unforeseen" : "constant_turn";
+}
 
 // Experimental: turning at the rate their acceleration shows (at most
 // 1.5 rad/s, for at most turn_s), at constant speed, then straight on.
@@ -96,13 +101,11 @@ Vec2 ConstantTurn(const DynamicObstacle& p, double t, double turn_s) {
   return at;
 }
 
-// A prediction waiting for its horizon: predictor, horizon index, person,
+// A prediction waiting for its horizon: table row, horizon index, person,
 // where they were predicted to be.
 struct Pending {
-  int step;  // the control step it is checked at
-  int predictor, horizon, person;
+  int row, horizon, person;
   Vec2 at;
-  bool foreseen;
 };
 
 // Errors (m) per world name ("all" too), predictor and horizon.
@@ -139,7 +142,6 @@ absl::Status Run() {
   const int sample_every =
       std::max(1, static_cast<int>(std::lround(absl::GetFlag(FLAGS_sample_every_s) / period)));
   const int max_steps = static_cast<int>(absl::GetFlag(FLAGS_max_time_s) / period);
-  const int num_pred = static_cast<int>(std::size(kPredictors));
   Errors errors;
   std::vector<std::string> order;
   auto slot = [&](const std::string& world) -> std::vector<std::vector<std::vector<double>>>& {
@@ -170,48 +172,39 @@ absl::Status Run() {
         predictions.emplace_back(absl::GetFlag(FLAGS_hold_s), p.turns, p.replay);
         predictions.back().SetMap(p.map ? &costmap : nullptr);
       }
-      std::deque<Pending> pending;
+      // By the control step they are checked at.
+      std::map<int, std::vector<Pending>> pending;
       for (int k = 0; k <= max_steps && !loop->done(); ++k) {
         const std::vector<DynamicObstacle> people = loop->world().obstacles();
         const double t = loop->world().time_s();
         for (PeoplePrediction& p : predictions) p.Remember(people, t);
-        while (!pending.empty() && pending.front().step == k) {
-          const Pending& q = pending.front();
-          const double d = (people[q.person].position - q.at).norm();
-          mine[q.predictor][q.horizon].push_back(d);
-          all[q.predictor][q.horizon].push_back(d);
-          if (q.predictor == kLattice) {
-            mine[kLattice + 1 + !q.foreseen][q.horizon].push_back(d);
-            all[kLattice + 1 + !q.foreseen][q.horizon].push_back(d);
+        if (auto due = pending.find(k); due != pending.end()) {
+          for (const Pending& q : due->second) {
+            const double d = (people[q.person].position - q.at).norm();
+            mine[q.row][q.horizon].push_back(d);
+            all[q.row][q.horizon].push_back(d);
           }
-          pending.pop_front();
+          pending.erase(due);
         }
-        if (k % sample_every == 0) {
-          std::vector<Pending> made;
-          for (size_t i = 0; i < people.size(); ++i) {
-            if (people[i].velocity.norm() < PeoplePrediction::kWalkingMps) continue;
-            for (int p = 0; p < num_pred; ++p) {
+        for (size_t i = 0; k % sample_every == 0 && i < people.size(); ++i) {
+          if (people[i].velocity.norm() < PeoplePrediction::kWalkingMps) continue;
+          const int person = static_cast<int>(i);
+          for (size_t h = 0; h < horizons.size(); ++h) {
+            std::vector<Pending>& at = pending[k + static_cast<int>(std::lround(horizons[h] / period))];
+            const int horizon = static_cast<int>(h);
+            for (int p = 0; p < kNumPredictors; ++p) {
               bool foreseen = false;
-              const PeoplePrediction::Track track = predictions[p].Predict(people, i, &foreseen);
-              for (size_t h = 0; h < horizons.size(); ++h) {
-                const int at = k + static_cast<int>(std::lround(horizons[h] / period));
-                made.push_back({at, p, static_cast<int>(h), static_cast<int>(i),
-                                PeoplePrediction::At(track, horizons[h]), foreseen});
+              const Vec2 place =
+                  PeoplePrediction::At(predictions[p].Predict(people, i, &foreseen), horizons[h]);
+              at.push_back({p, horizon, person, place});
+              if (p == kLattice) {
+                at.push_back({foreseen ? kLatticeForeseen : kLatticeUnforeseen, horizon, person,
+                              place});
               }
             }
+            at.push_back({kConstantTurn, horizon, person,
+                          ConstantTurn(people[i], horizons[h], absl::GetFlag(FLAGS_turn_s))});
           }
-          for (size_t i = 0; i < people.size(); ++i) {
-            if (people[i].velocity.norm() < PeoplePrediction::kWalkingMps) continue;
-            for (size_t h = 0; h < horizons.size(); ++h) {
-              const int at = k + static_cast<int>(std::lround(horizons[h] / period));
-              made.push_back({at, kConstantTurn, static_cast<int>(h), static_cast<int>(i),
-                              ConstantTurn(people[i], horizons[h], absl::GetFlag(FLAGS_turn_s)),
-                              false});
-            }
-          }
-          pending.insert(pending.end(), made.begin(), made.end());
-          std::stable_sort(pending.begin(), pending.end(),
-                           [](const Pending& a, const Pending& b) { return a.step < b.step; });
         }
         loop->Act(Twist{0.0, 0.0});
         RETURN_IF_ERROR(loop->world().status());
@@ -230,16 +223,16 @@ absl::Status Run() {
                         [](const std::string& w) { return w != "all"; });
   for (const std::string& world : order) {
     for (int p = 0; p < kRows; ++p) {
-      std::printf("%-20s %-18s", world.c_str(), kRowNames[p]);
+      std::printf("%-20s %-18s", world.c_str(), RowName(p));
       for (size_t h = 0; h < horizons.size(); ++h) {
         const std::vector<double>& v = errors[world][p][h];
         double mean = 0;
         for (double d : v) mean += d;
         mean /= std::max<size_t>(1, v.size());
-        std::printf("   %6.3f / %6.3f (%6zu)", mean, Quantile(v, 0.9), v.size());
-        csv += absl::StrFormat("%s,%s,%.2f,%d,%.4f,%.4f,%.4f\n", world, kRowNames[p],
-                               horizons[h], v.size(), mean, Quantile(v, 0.5),
-                               Quantile(v, 0.9));
+        const double p90 = Quantile(v, 0.9);
+        std::printf("   %6.3f / %6.3f (%6zu)", mean, p90, v.size());
+        csv += absl::StrFormat("%s,%s,%.2f,%d,%.4f,%.4f,%.4f\n", world, RowName(p),
+                               horizons[h], v.size(), mean, Quantile(v, 0.5), p90);
       }
       std::printf("\n");
     }
