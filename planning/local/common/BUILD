@@ -76,6 +76,27 @@ cc_test(
     ],
 )
 
+# Where people have been lately (the share of the recent past someone was
+# near each place): for the lattice planner's traffic cost.
+cc_library(
+    name = "traffic_map",
+    srcs = ["traffic_map.cc"],
+    hdrs = ["traffic_map.h"],
+    deps = [
+        "//core:geometry",
+        "//core:occupancy_grid",
+    ],
+)
+
+cc_test(
+    name = "traffic_map_test",
+    srcs = ["test/traffic_map_test.cc"],
+    deps = [
+        ":traffic_map",
+        "//third_party:gtest_main",
+    ],
+)
+
 # Where tracked people will be (velocity, remembered turning points): for
 # the lattice planner and the navigation stack's space-time ways.
 cc_library(

@@ -102,6 +102,10 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.fallback_survive_s() >= 0.0, "fallback_survive_s",
                        c.fallback_survive_s(), ">= 0"),
+      CheckConfigField(kName, c.traffic_weight() >= 0.0, "traffic_weight", c.traffic_weight(),
+                       ">= 0"),
+      CheckConfigField(kName, c.traffic_memory_s() > 0.0, "traffic_memory_s",
+                       c.traffic_memory_s(), "> 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -160,6 +164,18 @@ void LatticePlanner::BuildRoute(const Costmap& costmap, const Vec2& from,
       }
     }
   }
+  // traffic_weight: a metre costs the more where people have been, as the
+  // search's seconds do at full speed (so the field stays a lower bound).
+  std::vector<float> toll;
+  const double traffic_weight = config_.traffic_weight();
+  if (traffic_weight > 0.0) {
+    toll.resize(n);
+    for (int k = 0; k < n; ++k) {
+      toll[k] = static_cast<float>(
+          1.0 + traffic_weight * traffic_.Share(x0 + (k % route_w_ + 0.5) * res,
+                                                y0 + (k / route_w_ + 0.5) * res));
+    }
+  }
   const int ti = std::clamp(static_cast<int>((target.x() - x0) / res), 0, route_w_ - 1);
   const int tj = std::clamp(static_cast<int>((target.y() - y0) / res), 0, route_h_ - 1);
   using Entry = std::pair<float, int>;
@@ -184,7 +200,9 @@ void LatticePlanner::BuildRoute(const Costmap& costmap, const Vec2& from,
         if (di != 0 && dj != 0 && (!free[j * route_w_ + ni] || !free[nj * route_w_ + i])) {
           continue;
         }
-        const float nd = d + (di != 0 && dj != 0 ? diagonal : static_cast<float>(res));
+        float step = di != 0 && dj != 0 ? diagonal : static_cast<float>(res);
+        if (!toll.empty()) step *= 0.5f * (toll[c] + toll[nc]);
+        const float nd = d + step;
         if (route_[nc] < 0.0f || nd < route_[nc]) {
           route_[nc] = nd;
           open.push({nd, nc});
@@ -238,6 +256,7 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
     last_d2[n] = Sq(x - p.x()) + Sq(y - p.y());
   }
   const double growth_cap = config_.person_clearance_m();
+  const double traffic_weight = config_.traffic_weight();
   // The heading's cos and sin, turned on by each substep's half turns (to
   // its middle, where the step is taken, and on to its end).
   double cos_theta = std::cos(theta), sin_theta = std::sin(theta);
@@ -255,6 +274,7 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
     theta = WrapAngle(theta + w * h);
     const double t = (sample0 + s) * h;
     cost += h * (1.0 + (v < 0.0 ? config_.reverse_weight() : 0.0));
+    if (traffic_weight > 0.0) cost += traffic_weight * h * traffic_.Share(x, y);
     gone += std::abs(v) * h;
     if (gone >= wall_slack || s == substeps) {
       const double wall = costmap.DistanceAt(x, y);
@@ -459,6 +479,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   // The people near enough to matter, where they will be at every sample.
   const std::vector<DynamicObstacle>& all = *input.obstacles;
   prediction_.Remember(all, input.time_s);
+  ObserveTraffic(input);
   std::vector<int> kept;
   for (size_t q = 0; q < all.size(); ++q) {
     if ((all[q].position - robot_at).norm() - all[q].radius <= config_.people_range_m()) {

@@ -33,6 +33,7 @@
 
 #include "absl/status/statusor.h"
 #include "planning/local/common/people_prediction.h"
+#include "planning/local/common/traffic_map.h"
 #include "planning/local/lattice/lattice_config.pb.h"
 #include "planning/local/local_planner.h"
 #include "proto/local_planner_config.pb.h"
@@ -48,6 +49,7 @@ class LatticePlanner : public LocalPlanner {
   }
   void Reset() override {
     prediction_.Reset();
+    traffic_.Reset();
     TakeOver();
   }
   // Handed the robot by a switch: the people's walks seen meanwhile
@@ -59,6 +61,7 @@ class LatticePlanner : public LocalPlanner {
   }
   void Observe(const LocalPlanInput& input) override {
     prediction_.Remember(*input.obstacles, input.time_s);
+    ObserveTraffic(input);
   }
 
   // Termination: kEvasive when every command broke a person's margin (or,
@@ -91,7 +94,16 @@ class LatticePlanner : public LocalPlanner {
       : LocalPlanner(std::move(name), robot),
         config_(config),
         prediction_(config.prediction_s(), config.remember_turns(), config.replay_history()),
+        traffic_(config.cell_m(), config.traffic_memory_s(),
+                 robot.radius_m + config.person_margin_m()),
         commands_(Commands(robot, config)) {}
+
+  // traffic_weight: marks where the people are on traffic_.
+  void ObserveTraffic(const LocalPlanInput& input) {
+    if (config_.traffic_weight() > 0.0 && input.costmap != nullptr) {
+      traffic_.Observe(*input.obstacles, input.time_s, input.costmap->grid());
+    }
+  }
 
   // The commands tried from every state (v, w).
   static std::vector<std::pair<double, double>> Commands(const RobotModel& robot,
@@ -126,6 +138,7 @@ class LatticePlanner : public LocalPlanner {
 
   planning::LatticeConfig config_;
   PeoplePrediction prediction_;
+  TrafficMap traffic_;
   std::vector<std::pair<double, double>> commands_;
 
   // Scratch of one call (kept to reuse the memory).

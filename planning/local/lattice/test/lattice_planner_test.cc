@@ -4,7 +4,8 @@
 // standing in its way when held up (nudge_after_s), follows a path that
 // ends short of the goal (a refuge to give way in), out of budget keeps to
 // states that stay clear (fallback_survive_s), plans round the people's
-// true future when told it (foresee_people), and is deterministic.
+// true future when told it (foresee_people), keeps off the line people
+// walked (traffic_weight), and is deterministic.
 
 #include "planning/local/lattice/lattice_planner.h"
 
@@ -301,6 +302,40 @@ TEST(LatticePlannerTest, WatchingWhileIdleRemembersAsDriving) {
   // One that saw nothing before plans another way (it does not know where
   // the person turns).
   EXPECT_FALSE(test_support::SameTrajectory(a->trajectory, c->trajectory));
+}
+
+// traffic_weight: someone paced the room's length along the straight way
+// for a minute and has left; the lattice that costs where people have been
+// drives to the goal off their line, the one that does not drives on it.
+TEST(LatticePlannerTest, TrafficCostKeepsOffTheLinePeopleWalked) {
+  auto widest_off_line = [](const planning::LatticeConfig& config) {
+    absl::StatusOr<PlannerScene> scene =
+        RoomWithAPerson(120, 60, {1.0, 3.0, 0.0}, {11.0, 3.0, 0.0}, Vec2(5.0, 3.0),
+                        Vec2(0.8, 0.0));
+    EXPECT_TRUE(scene.ok()) << scene.status();
+    if (!scene.ok()) return -1.0;
+    std::unique_ptr<LocalPlanner> lattice = MakeLattice(config);
+    for (int step = 0; step < 600; ++step) {
+      lattice->Observe(scene->Input());
+      scene->Step(Twist{0.0, 0.0}, 0.1);
+    }
+    scene->obstacles.clear();
+    double widest = 0.0;
+    for (int step = 0; step < 450 && Distance(scene->pose, scene->goal) >= 0.3; ++step) {
+      absl::StatusOr<LocalPlanResult> r = lattice->Plan(scene->Input());
+      EXPECT_TRUE(r.ok()) << r.status();
+      if (!r.ok()) return -1.0;
+      scene->Step(r->command, 0.1);
+      widest = std::max(widest, std::abs(scene->pose.y - 3.0));
+    }
+    EXPECT_LT(Distance(scene->pose, scene->goal), 0.3);
+    return widest;
+  };
+  planning::LatticeConfig config;
+  EXPECT_LT(widest_off_line(config), 0.1);
+  config.set_traffic_weight(5.0);
+  // Off the pacing person's band (0.3 m + the robot's 0.3 + 0.15 margin).
+  EXPECT_GT(widest_off_line(config), 0.6);
 }
 
 // A world that foresees one person stepping out of the way, sideways at
