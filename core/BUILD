@@ -36,6 +36,13 @@ cc_library(
     hdrs = ["process_setup.h"],
 )
 
+# A long run's progress on stderr: in place on a terminal, lines in a log.
+cc_library(
+    name = "progress_line",
+    srcs = ["progress_line.cc"],
+    hdrs = ["progress_line.h"],
+)
+
 cc_library(
     name = "scan",
     hdrs = ["scan.h"],

@@ -20,6 +20,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "core/file_io.h"
+#include "core/progress_line.h"
 #include "core/status_macros.h"
 #include "experiments/episode_runner.h"
 #include "experiments/results_table.h"
@@ -267,21 +268,20 @@ class Progress {
     const double elapsed = std::chrono::duration<double>(
                                std::chrono::steady_clock::now() - start_).count();
     const double rate = finished_ / std::max(elapsed, 1e-9);
-    std::fprintf(stderr,
-                 "\r[%zu/%zu] %5.1f%% | %.1f episodes/s | success %.2f | ETA %s | %s %s #%d: %s     ",
-                 finished_, total_, 100.0 * finished_ / total_, rate,
-                 double(successes_) / finished_,
-                 FormatDuration((total_ - finished_) / rate).c_str(),
-                 row.planner.c_str(), row.map.c_str(), row.episode,
-                 row.outcome.c_str());
+    line_.Show(absl::StrFormat(
+                   "[%zu/%zu] %5.1f%% | %.1f episodes/s | success %.2f | ETA %s | %s %s #%d: %s",
+                   finished_, total_, 100.0 * finished_ / total_, rate,
+                   double(successes_) / finished_,
+                   FormatDuration((total_ - finished_) / rate), row.planner, row.map,
+                   row.episode, row.outcome),
+               finished_ == total_);
   }
-  void Done() const {
-    if (!quiet_ && total_ > 0) std::fprintf(stderr, "\n");
-  }
+  void Done() { line_.Done(); }
 
  private:
   size_t total_, finished_ = 0, successes_ = 0;
   bool quiet_;
+  ProgressLine line_;
   std::chrono::steady_clock::time_point start_;
 };
 

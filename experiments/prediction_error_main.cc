@@ -38,6 +38,7 @@
 #include "absl/strings/str_split.h"
 #include "core/file_io.h"
 #include "core/process_setup.h"
+#include "core/progress_line.h"
 #include "core/status_macros.h"
 #include "episode/episode_loop.h"
 #include "experiments/experiment_runner.h"
@@ -163,6 +164,7 @@ absl::Status Run() {
     const std::string label = absl::StrCat(name, " ", w);
     auto& mine = slot(label);
     auto& all = slot("all");
+    ProgressLine progress;
     for (int e = 0; e < absl::GetFlag(FLAGS_episodes); ++e) {
       const uint64_t seed = EpisodeSeed(spec.seed(), w, e);
       ASSIGN_OR_RETURN(const EpisodeLayout layout, loop->SampleLayout(seed));
@@ -209,10 +211,11 @@ absl::Status Run() {
         loop->Act(Twist{0.0, 0.0});
         RETURN_IF_ERROR(loop->world().status());
       }
-      std::fprintf(stderr, "\r%s: episode %d of %d", label.c_str(), e + 1,
-                   absl::GetFlag(FLAGS_episodes));
+      progress.Show(absl::StrFormat("%s: episode %d of %d", label, e + 1,
+                                    absl::GetFlag(FLAGS_episodes)),
+                    e + 1 == absl::GetFlag(FLAGS_episodes));
     }
-    std::fprintf(stderr, "\n");
+    progress.Done();
   }
   std::string csv = "world,predictor,horizon_s,samples,mean_m,p50_m,p90_m\n";
   std::printf("%-20s %-18s", "world", "predictor");
