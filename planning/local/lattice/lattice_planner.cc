@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -504,6 +506,13 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
         input.lookahead->ForeseePeople(config_.horizon_s());
     if (f.ok() && !f->at.empty() && f->at.front().size() == all.size()) {
       future = *std::move(f);
+    } else if (!warned_unforeseen_) {
+      // A diagnostic run that silently used the prediction would mislead.
+      warned_unforeseen_ = true;
+      std::fprintf(stderr, "%s: foresee_people: %s; this episode uses the prediction\n",
+                   name().c_str(),
+                   f.ok() ? "the world foresaw another number of people"
+                          : std::string(f.status().message()).c_str());
     }
   }
   for (int q : kept) {

@@ -50,6 +50,7 @@ class LatticePlanner : public LocalPlanner {
   void Reset() override {
     prediction_.Reset();
     traffic_.Reset();
+    warned_unforeseen_ = false;
     TakeOver();
   }
   // Handed the robot by a switch: the people's walks seen meanwhile
@@ -172,6 +173,7 @@ class LatticePlanner : public LocalPlanner {
   };
   std::optional<HeldUp> held_up_;
   bool nudging_ = false;  // this call: held up for nudge_after_s
+  bool warned_unforeseen_ = false;  // foresee_people failed this episode (said once)
 };
 
 }  // namespace aio
