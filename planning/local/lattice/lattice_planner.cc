@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <limits>
 #include <optional>
 #include <queue>
+#include <string>
 #include <tuple>
 
 #include "absl/container/flat_hash_map.h"

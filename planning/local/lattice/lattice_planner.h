@@ -23,7 +23,9 @@
 // into a margin within the horizon (escape_dead_ends), or every command
 // does now, the search runs again with the margins as costs. Held up
 // (nudge_after_s), it comes closer to people standing still, who may have
-// stopped for it. Idle in a switch it keeps watching the people (Observe).
+// stopped for it. With traffic_weight, time spent where people have been
+// lately (TrafficMap) costs more, in the search and in the route field.
+// Idle in a switch it keeps watching the people (Observe).
 
 #include <cstdint>
 #include <memory>
