@@ -52,6 +52,8 @@ void TrafficMap::Observe(const std::vector<DynamicObstacle>& people, double time
   const float mark = static_cast<float>(dt * weight * std::exp(-0.5 * dt / memory_s_));
   for (const DynamicObstacle& p : people) {
     const double r = p.radius + reach_m_;
+    const double px = p.position.x(), py = p.position.y();
+    if (!(px + r >= x0_ && px - r < x1_ && py + r >= y0_ && py - r < y1_)) continue;  // off (or NaN)
     const int i0 = std::max(0, static_cast<int>(std::floor((p.position.x() - r - x0_) / cell_m_)));
     const int i1 = std::min(width_ - 1, static_cast<int>((p.position.x() + r - x0_) / cell_m_));
     const int j0 = std::max(0, static_cast<int>(std::floor((p.position.y() - r - y0_) / cell_m_)));

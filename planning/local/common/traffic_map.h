@@ -37,9 +37,10 @@ class TrafficMap {
   // The share (0 to 1) of the last memory_s someone was within reach of
   // (x, y), as of the last Observe(); 0 off the map.
   double Share(double x, double y) const {
+    if (!(x >= x0_ && y >= y0_ && x < x1_ && y < y1_)) return 0.0;  // also NaN
     const int i = static_cast<int>((x - x0_) / cell_m_);
     const int j = static_cast<int>((y - y0_) / cell_m_);
-    if (x < x0_ || y < y0_ || i >= width_ || j >= height_) return 0.0;
+    if (i >= width_ || j >= height_) return 0.0;
     return marks_[j * width_ + i] * scale_;
   }
 

@@ -40,10 +40,13 @@ TEST(TrafficMapTest, StandingFillsAndLeavingFades) {
   EXPECT_EQ(map.Share(2.55, 2.0), 0.0);
   EXPECT_EQ(map.Share(5.0, 2.0), 0.0);
   EXPECT_EQ(map.Share(-5.0, 2.0), 0.0);  // off the map
+  EXPECT_EQ(map.Share(-1e30, 2.0), 0.0);
+  EXPECT_EQ(map.Share(2.0, std::nan("")), 0.0);
   // Gone for 10 s: faded by e^-1.
   const double before = map.Share(2.0, 2.0);
   for (int k = 0; k < 100; ++k) map.Observe({At(8.0, 4.0)}, t += 0.1, room);
   EXPECT_NEAR(map.Share(2.0, 2.0), before * std::exp(-1.0), 1e-3);
+  map.Observe({At(1e30, 2.0), At(std::nan(""), 1.0)}, t += 0.1, room);  // off the map: not marked
   map.Reset();
   map.Observe({}, t += 0.1, room);
   EXPECT_EQ(map.Share(8.0, 4.0), 0.0);
