@@ -44,6 +44,7 @@ cc_library(
     deps = [
         ":train_spec_cc_proto",
         "//core:file_io",
+        "//core:progress_line",
         "//core:status_macros",
         "//learning/env:curriculum",
         "//learning/env:vec_env",

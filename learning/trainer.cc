@@ -1,7 +1,5 @@
 #include "learning/trainer.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +15,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "core/file_io.h"
+#include "core/progress_line.h"
 #include "core/status_macros.h"
 #include "learning/env/curriculum.h"
 #include "learning/env/vec_env.h"
@@ -187,6 +186,7 @@ class TrainRun {
   std::vector<float> pair_obs_;
   std::vector<int> pair_labels_;
   std::ofstream imitation_csv_;
+  ProgressLine progress_;  // the [train] / [imitation] line
 };
 
 constexpr char kPairsMagic[8] = {'A', 'I', 'O', 'P', 'A', 'I', 'R', '1'};
@@ -327,8 +327,8 @@ absl::Status TrainRun::CollectRollout() {
       state_.set_episodes(state_.episodes() + 1);
       if (curriculum_.Record(infos[e].outcome == EpisodeOutcome::kSuccess) !=
           0) {
-        std::fprintf(stderr, "\n[train] curriculum stage -> %d\n",
-                     curriculum_.stage());
+        progress_.Done();
+        std::fprintf(stderr, "[train] curriculum stage -> %d\n", curriculum_.stage());
       }
     }
   }
@@ -423,15 +423,16 @@ absl::Status TrainRun::Imitation() {
         window_.Add(infos[e]);
         state_.set_episodes(state_.episodes() + 1);
         if (curriculum_.Record(infos[e].outcome == EpisodeOutcome::kSuccess) != 0) {
-          std::fprintf(stderr, "\n[imitation] curriculum stage -> %d\n", curriculum_.stage());
+          progress_.Done();
+          std::fprintf(stderr, "[imitation] curriculum stage -> %d\n", curriculum_.stage());
         }
       }
       decisions += n;
       if (!opt_.quiet) {
-        std::fprintf(stderr, "%s[imitation] round %d/%d beta %.2f | %lld/%d decisions | %zu pairs   ",
-                     isatty(2) ? "\r" : "", r + 1, im.rounds(), beta,
-                     static_cast<long long>(decisions), im.decisions_per_round(),
-                     pair_labels_.size());
+        progress_.Show(absl::StrFormat("[imitation] round %d/%d beta %.2f | %lld/%d decisions | %zu pairs",
+                                       r + 1, im.rounds(), beta, static_cast<long long>(decisions),
+                                       im.decisions_per_round(), pair_labels_.size()),
+                       decisions >= im.decisions_per_round());
       }
     }
     state_.set_env_steps(state_.env_steps() + decisions);
@@ -453,8 +454,9 @@ absl::Status TrainRun::Imitation() {
         st.loss, st.accuracy, wall);
     imitation_csv_.flush();
     if (!opt_.quiet) {
+      progress_.Done();
       std::fprintf(stderr,
-                   "\n[imitation] round %d: agent agreed with the teacher on %.2f of its "
+                   "[imitation] round %d: agent agreed with the teacher on %.2f of its "
                    "decisions; cloned %zu pairs: loss %.3f, accuracy %.2f\n",
                    r + 1, labelled > 0 ? static_cast<double>(agree) / labelled : 0.0,
                    pair_labels_.size(), st.loss, st.accuracy);
@@ -517,8 +519,9 @@ absl::StatusOr<EvalResult> TrainRun::Evaluate() {
                                     ExportedPolicyBytes()));
   }
   if (!opt_.quiet) {
+    progress_.Done();
     std::fprintf(stderr,
-                 "\n[eval] update %lld stage %d: success %.2f collision %.2f "
+                 "[eval] update %lld stage %d: success %.2f collision %.2f "
                  "timeout %.2f return %.2f\n",
                  static_cast<long long>(state_.updates()), stage, r.success,
                  r.collision, r.timeout, r.mean_return);
@@ -588,17 +591,18 @@ void TrainRun::Progress(bool final_line) {
       (state_.env_steps() - steps_at_start_) / std::max(1e-9, elapsed);
   const double remaining =
       (spec_.total_env_steps() - state_.env_steps()) / std::max(1.0, sps);
-  std::fprintf(stderr,
-               "%s[train] upd %lld | steps %lld/%lld (%.1f%%) | %.0f steps/s | "
-               "ret %.2f | succ %.2f | coll %.2f | stage %d/%d | ETA %s   %s",
-               isatty(2) ? "\r" : "", static_cast<long long>(state_.updates()),
-               static_cast<long long>(state_.env_steps()),
-               static_cast<long long>(spec_.total_env_steps()),
-               100.0 * state_.env_steps() / spec_.total_env_steps(), sps,
-               window_.MeanReturn(), window_.Rate(EpisodeOutcome::kSuccess),
-               window_.Rate(EpisodeOutcome::kCollision), curriculum_.stage(),
-               curriculum_.num_stages() - 1, Duration(remaining).c_str(),
-               isatty(2) && !final_line ? "" : "\n");
+  progress_.Show(
+      absl::StrFormat("[train] upd %lld | steps %lld/%lld (%.1f%%) | %.0f steps/s | "
+                      "ret %.2f | succ %.2f | coll %.2f | stage %d/%d | ETA %s",
+                      static_cast<long long>(state_.updates()),
+                      static_cast<long long>(state_.env_steps()),
+                      static_cast<long long>(spec_.total_env_steps()),
+                      100.0 * state_.env_steps() / spec_.total_env_steps(), sps,
+                      window_.MeanReturn(), window_.Rate(EpisodeOutcome::kSuccess),
+                      window_.Rate(EpisodeOutcome::kCollision), curriculum_.stage(),
+                      curriculum_.num_stages() - 1, Duration(remaining)),
+      final_line);
+  if (final_line) progress_.Done();
 }
 
 absl::Status TrainRun::Run() {
