@@ -12,6 +12,8 @@ using Vec2 = Eigen::Vector2d;
 
 // Wraps an angle to (-pi, pi].
 inline double WrapAngle(double a) {
+  // In range already (the common case): what fmod would give, without it.
+  if (const double b = a + M_PI; b > 0.0 && b < 2.0 * M_PI) return b - M_PI;
   a = std::fmod(a + M_PI, 2.0 * M_PI);
   if (a <= 0.0) a += 2.0 * M_PI;
   return a - M_PI;

@@ -64,27 +64,10 @@ absl::StatusOr<Costmap> Costmap::Create(
   return map;
 }
 
-double Costmap::DistanceAt(double x, double y) const {
-  const double gx = (x - grid_.origin_x_m) * inv_resolution_ - 0.5;
-  const double gy = (y - grid_.origin_y_m) * inv_resolution_ - 0.5;
-  // Floor without a libm call (DistanceAt is the local planners' hot spot).
-  int x0 = static_cast<int>(gx), y0 = static_cast<int>(gy);
-  x0 -= gx < x0;
-  y0 -= gy < y0;
-  const double fx = gx - x0, fy = gy - y0;
-  double d00, d10, d01, d11;
-  if (x0 >= -1 && y0 >= -1 && x0 < grid_.width && y0 < grid_.height) {
-    // Fast path: the 2 x 2 block lies in the padded field.
-    const int stride = grid_.width + 2;
-    const float* p = &padded_distance_m_[(y0 + 1) * stride + (x0 + 1)];
-    d00 = p[0], d10 = p[1], d01 = p[stride], d11 = p[stride + 1];
-  } else {
-    d00 = CellDistance(x0, y0), d10 = CellDistance(x0 + 1, y0);
-    d01 = CellDistance(x0, y0 + 1), d11 = CellDistance(x0 + 1, y0 + 1);
-  }
-  const double d =
-      (1 - fy) * ((1 - fx) * d00 + fx * d10) + fy * ((1 - fx) * d01 + fx * d11);
-  return std::max(0.0, d - 0.5 * grid_.resolution_m);
+void Costmap::OffFieldCorners(int x0, int y0, double* d00, double* d10, double* d01,
+                              double* d11) const {
+  *d00 = CellDistance(x0, y0), *d10 = CellDistance(x0 + 1, y0);
+  *d01 = CellDistance(x0, y0 + 1), *d11 = CellDistance(x0 + 1, y0 + 1);
 }
 
 double Costmap::CellCost(int cx, int cy) const {

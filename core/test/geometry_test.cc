@@ -1,6 +1,7 @@
 #include "core/geometry.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include "absl/status/statusor.h"
 #include "core/occupancy_grid.h"
@@ -15,6 +16,26 @@ TEST(WrapAngleTest, MapsIntoHalfOpenInterval) {
   EXPECT_NEAR(WrapAngle(-M_PI), M_PI, 1e-12);
   EXPECT_NEAR(WrapAngle(0.5), 0.5, 1e-12);
   EXPECT_NEAR(WrapAngle(-0.5 - 4.0 * M_PI), -0.5, 1e-12);
+}
+
+// The in-range shortcut gives what the fmod form gives, bit for bit (the
+// lattice's rows were run with the fmod form).
+TEST(WrapAngleTest, ShortcutEqualsFmodFormBitForBit) {
+  auto by_fmod = [](double a) {
+    a = std::fmod(a + M_PI, 2.0 * M_PI);
+    if (a <= 0.0) a += 2.0 * M_PI;
+    return a - M_PI;
+  };
+  const double edges[] = {0.0,  -0.0,           M_PI,         -M_PI,
+                          1e-300, std::nextafter(M_PI, 0.0), std::nextafter(-M_PI, 0.0),
+                          std::nextafter(M_PI, 4.0), std::nextafter(-M_PI, -4.0)};
+  for (double a : edges) EXPECT_EQ(WrapAngle(a), by_fmod(a)) << a;
+  uint64_t state = 12345;
+  for (int k = 0; k < 200000; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double a = (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5) * 8.0 * M_PI;
+    ASSERT_EQ(WrapAngle(a), by_fmod(a)) << a;
+  }
 }
 
 TEST(OccupancyGridTest, WorldToCellHonoursOriginAndResolution) {

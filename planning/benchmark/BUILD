@@ -20,6 +20,7 @@ cc_binary(
         "//planning/global:subgoal_sampler",
         "//planning/local:local_planner_registry",
         "//planning/local/dwa:dwa_planner",
+        "//planning/local/lattice:lattice_planner",
         "//planning/local/mpc:mpc_planner",
         "//planning/local/teb:teb_planner",
         "//planning/local/test_support:planner_benchmark_loop",

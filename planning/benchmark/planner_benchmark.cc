@@ -4,7 +4,8 @@
 //   grid A* and Dijkstra, OMPL RRTConnect, the static scan (360 beams,
 //   3.5 m), the dynamic scan, and DWA (default config) at poses along the
 //   A* path with the scenario's pedestrians in the scan and as obstacles;
-//   TEB and MPC in closed loop with 20 moving discs.
+//   TEB, MPC and the space-time lattice (24,000 states a call) in closed
+//   loop with 20 moving discs.
 // Targets: DWA <= 0.3 ms, TEB <= 1 ms, MPC <= 3 ms, A* <= 1 ms, static
 // scan <= 30 us.
 //
@@ -28,6 +29,7 @@
 #include "planning/global/global_planner.h"
 #include "planning/global/grid_search_planner.h"
 #include "planning/global/subgoal_sampler.h"
+#include "planning/local/lattice/lattice_config.pb.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/local/test_support/planner_benchmark_loop.h"
 
@@ -245,12 +247,25 @@ proto::LocalPlannerConfig TebWithoutGuard() {
   return c;
 }
 
+// The space-time lattice as the stress suite's lattice_nudge_x24k runs it
+// (24,000 states a call; target: within the 100 ms control period).
+proto::LocalPlannerConfig LatticeX24k() {
+  proto::LocalPlannerConfig c;
+  planning::LatticeConfig* l = c.mutable_lattice();
+  l->set_max_expansions(24000);
+  l->set_unforeseen_turn_weight(1.0);
+  l->set_nudge_after_s(5.0);
+  return c;
+}
+
 BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, teb, TebDefaults())
     ->Unit(benchmark::kMillisecond);
 // The same without the pedestrian guard (planning/local/common/evasion.h).
 BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, teb_without_guard, TebWithoutGuard())
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, mpc, MpcDefaults())
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, lattice_x24k, LatticeX24k())
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -215,24 +216,28 @@ void LatticePlanner::BuildRoute(const Costmap& costmap, const Vec2& from,
 }
 
 double LatticePlanner::Heuristic(double x, double y) const {
-  const double straight = std::hypot(x - target_.x(), y - target_.y());
-  double metres = straight;
+  const double dx = x - target_.x(), dy = y - target_.y();
   if (route_w_ > 0) {
     const int i = static_cast<int>(std::floor((x - route_x0_) / config_.cell_m()));
     const int j = static_cast<int>(std::floor((y - route_y0_) / config_.cell_m()));
     if (i >= 0 && j >= 0 && i < route_w_ && j < route_h_) {
-      const float r = route_[j * route_w_ + i];
+      const double r = route_[j * route_w_ + i];
+      // The way round the walls, when surely longer than the straight line
+      // (the test leaves a margin for hypot's rounding).
+      if (r >= 0.0 && r * r > (dx * dx + dy * dy) * (1.0 + 1e-9)) return r / robot().v_max_mps;
       // Off the route (in a wall's margin, or cut off): straight-line
       // distance plus the grid's margin, so routed states are preferred.
-      metres = r >= 0.0f ? std::max<double>(r, straight) : straight + config_.grid_margin_m();
+      const double straight = std::hypot(dx, dy);
+      return (r >= 0.0 ? std::max(r, straight) : straight + config_.grid_margin_m()) /
+             robot().v_max_mps;
     }
   }
-  return metres / robot().v_max_mps;
+  return std::hypot(dx, dy) / robot().v_max_mps;
 }
 
-bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v_cmd,
-                              double w_cmd, const std::vector<int>& near, bool escaping,
-                              Node* to) const {
+bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, const Heading& heading,
+                              double v_cmd, double w_cmd, const std::vector<int>& near,
+                              bool escaping, Node* to) const {
   const int substeps = config_.substeps();
   const double h = config_.step_s() / substeps;
   const double wall_hard = robot().radius_m + config_.wall_margin_m();
@@ -257,16 +262,33 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
     const Vec2& p = predicted_[sample0 * num_people + near[n]];
     last_d2[n] = Sq(x - p.x()) + Sq(y - p.y());
   }
-  const double growth_cap = config_.person_clearance_m();
   const double traffic_weight = config_.traffic_weight();
+  // The spec's numbers in locals (read once, not after every store).
+  const double acc_v = robot().acc_lin_mps2 * h, acc_w = robot().acc_ang_radps2 * h;
+  const double reverse_cost = h * (1.0 + config_.reverse_weight());
+  const double wall_weight = config_.wall_weight(), wall_clearance = config_.wall_clearance_m();
+  const double clearance = config_.person_clearance_m();
+  const double clearance_growth = config_.clearance_growth_mps();
+  const double margin_growth = config_.margin_growth_mps();
+  const double person_weight = config_.person_weight(), escape_weight = config_.escape_weight();
+  const double robot_radius = robot().radius_m;
+  const Person* const people = people_.data();
+  const int* const near_q = near.data();
+  double* const gaps = last_d2.data();
+  bool terminal = false;
   // The heading's cos and sin, turned on by each substep's half turns (to
   // its middle, where the step is taken, and on to its end).
-  double cos_theta = std::cos(theta), sin_theta = std::sin(theta);
+  double cos_theta = heading.cos, sin_theta = heading.sin;
+  double c = 1.0, sn = 0.0, turned_w = 0.0;  // the half turn's cos, sin at turned_w
   for (int s = 1; s <= substeps; ++s) {
-    v = Approach(v, v_cmd, robot().acc_lin_mps2 * h);
-    w = Approach(w, w_cmd, robot().acc_ang_radps2 * h);
-    double c, sn;
-    CosSin(0.5 * w * h, &c, &sn);
+    v = Approach(v, v_cmd, acc_v);
+    w = Approach(w, w_cmd, acc_w);
+    if (w != turned_w) {  // held once reached: the same turn each substep
+      const TurnEntry& turn = HalfTurn(w, h);
+      c = turn.c;
+      sn = turn.s;
+      turned_w = w;
+    }
     const double cos_mid = cos_theta * c - sin_theta * sn;
     const double sin_mid = sin_theta * c + cos_theta * sn;
     x += v * h * cos_mid;
@@ -275,57 +297,65 @@ bool LatticePlanner::Simulate(const Costmap& costmap, const Node& from, double v
     sin_theta = sin_mid * c + cos_mid * sn;
     theta = WrapAngle(theta + w * h);
     const double t = (sample0 + s) * h;
-    cost += h * (1.0 + (v < 0.0 ? config_.reverse_weight() : 0.0));
+    cost += v < 0.0 ? reverse_cost : h;
     if (traffic_weight > 0.0) cost += traffic_weight * h * traffic_.Share(x, y);
     gone += std::abs(v) * h;
-    if (gone >= wall_slack || s == substeps) {
+    if (gone >= wall_slack) {
       const double wall = costmap.DistanceAt(x, y);
       if (wall < wall_hard && wall < last_wall - 1e-9) return false;
       last_wall = wall;
       const double wall_depth = wall_band - wall;
       if (wall_depth > 0.0) {
-        cost += config_.wall_weight() * h *
-                Sq(std::min(1.0, wall_depth / config_.wall_clearance_m()));
+        cost += wall_weight * h * Sq(std::min(1.0, wall_depth / wall_clearance));
       }
       wall_slack = -wall_depth / std::sqrt(2.0);
       gone = 0.0;
     }
-    const double band = config_.person_clearance_m() + config_.clearance_growth_mps() * t;
-    const double growth = std::min(config_.margin_growth_mps() * t, growth_cap);
+    const double band = clearance + clearance_growth * t;
+    const double growth = std::min(margin_growth * t, clearance);  // at most the clearance
     const Vec2* at = predicted_.data() + (sample0 + s) * num_people;
     for (size_t n = 0; n < count; ++n) {
-      const int q = near[n];
-      const double margin = people_[q].margin + growth;
+      const int q = near_q[n];
+      const Person& p = people[q];
+      const double margin = p.margin + growth;
       const double d2 = Sq(x - at[q].x()) + Sq(y - at[q].y());
-      const double radii = people_[q].radius + robot().radius_m;
-      const double prev_d2 = last_d2[n];
-      last_d2[n] = d2;
+      const double radii = p.radius + robot_radius;
+      const double prev_d2 = gaps[n];
+      gaps[n] = d2;
       // Beyond the band: neither a limit nor a cost.
       if (d2 >= Sq(radii + margin + band)) continue;
       const double gap = std::sqrt(d2) - radii;
-      if (!people_[q].doubt && gap < margin && gap < std::sqrt(prev_d2) - radii - 1e-9) {
+      if (!p.doubt && gap < margin && gap < std::sqrt(prev_d2) - radii - 1e-9) {
         if (!escaping) return false;
-        cost += config_.escape_weight() * h * (1.0 + (margin - gap) / 0.1);
+        cost += escape_weight * h * (1.0 + (margin - gap) / 0.1);
       }
       const double depth = margin + band - gap;
-      if (depth > 0.0) {
-        cost += people_[q].weight * config_.person_weight() * h *
-                Sq(std::min(1.0, depth / band));
-      }
+      if (depth > 0.0) cost += p.weight * person_weight * h * Sq(std::min(1.0, depth / band));
     }
-    if (Sq(x - target_.x()) + Sq(y - target_.y()) <= target_r2) to->terminal = true;
+    if (Sq(x - target_.x()) + Sq(y - target_.y()) <= target_r2) terminal = true;
   }
+  if (terminal) to->terminal = true;
   to->x = x;
   to->y = y;
   to->theta = theta;
   to->v = v;
   to->w = w;
-  to->wall = last_wall;
+  // Not looked up since: a lower bound, still beyond the band (and so
+  // beyond the hard margin, where the next step checks it the same).
+  to->wall = last_wall - std::sqrt(2.0) * gone;
   to->g = from.g + cost;
   to->k = from.k + 1;
   to->v_cmd = static_cast<float>(v_cmd);
   to->w_cmd = static_cast<float>(w_cmd);
   return true;
+}
+
+const LatticePlanner::TurnEntry& LatticePlanner::FillTurn(TurnEntry& e, double w,
+                                                          double h) const {
+  CosSin(0.5 * w * h, &e.c, &e.s);
+  e.w = w;
+  e.filled = true;
+  return e;
 }
 
 std::vector<std::pair<double, double>> LatticePlanner::Commands(
@@ -346,12 +376,14 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
   const RobotModel& r = robot();
   const int substeps = config_.substeps();
   const double bin = 2.0 * M_PI / config_.heading_bins();
+  const int64_t heading_bins = config_.heading_bins();
   auto key = [&](const Node& n) {
     const int64_t i = static_cast<int64_t>(std::floor(n.x / config_.cell_m())) & 0xFFFFF;
     const int64_t j = static_cast<int64_t>(std::floor(n.y / config_.cell_m())) & 0xFFFFF;
-    const int64_t b =
-        static_cast<int64_t>(std::lround(WrapAngle(n.theta) / bin)) % config_.heading_bins();
-    const int64_t bb = (b + config_.heading_bins()) % config_.heading_bins();
+    // The bin in [0, bins): |b| <= bins / 2 + 1 < bins (heading_bins >= 4), so
+    // a remainder comes down to one wrap of the negative ones.
+    const int64_t b = std::lround(WrapAngle(n.theta) / bin);
+    const int64_t bb = b < 0 ? b + heading_bins : b;
     return (static_cast<uint64_t>(n.k) << 52) | (static_cast<uint64_t>(bb) << 40) |
            (static_cast<uint64_t>(j) << 20) | static_cast<uint64_t>(i);
   };
@@ -401,9 +433,10 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
         near.push_back(static_cast<int>(q));
       }
     }
+    const Heading heading(node.theta);
     for (const auto& [v_cmd, w_cmd] : commands_) {
       Node child{};
-      if (!Simulate(costmap, node, v_cmd, w_cmd, near, escaping, &child)) continue;
+      if (!Simulate(costmap, node, heading, v_cmd, w_cmd, near, escaping, &child)) continue;
       child.parent = index;
       if (index == 0 && has_last_command_) {
         child.g += config_.switch_weight() *
@@ -416,8 +449,7 @@ LatticePlanner::SearchResult LatticePlanner::Search(const Costmap& costmap,
         child.terminal = child.k >= steps;
         child.f = child.g + config_.heuristic_weight() * Heuristic(child.x, child.y);  // + way left
       }
-      const uint64_t k = key(child);
-      auto [it, inserted] = best_g.try_emplace(k, child.g);
+      auto [it, inserted] = best_g.try_emplace(key(child), child.g);
       if (!inserted) {
         if (it->second <= child.g) continue;
         it->second = child.g;
@@ -459,7 +491,8 @@ int LatticePlanner::FollowLastPlan(const Costmap& costmap, double time_s, int st
   for (int k = 0; k < steps; ++k) {
     const auto& [v_cmd, w_cmd] = last_plan_[std::min<size_t>(k, last_plan_.size() - 1)];
     Node next{};
-    if (!Simulate(costmap, nodes_[at], v_cmd, w_cmd, everyone, /*escaping=*/false, &next)) {
+    if (!Simulate(costmap, nodes_[at], Heading(nodes_[at].theta), v_cmd, w_cmd, everyone,
+                  /*escaping=*/false, &next)) {
       return -1;
     }
     next.parent = at;

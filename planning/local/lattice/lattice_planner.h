@@ -27,7 +27,10 @@
 // lately (TrafficMap) costs more, in the search and in the route field.
 // Idle in a switch it keeps watching the people (Observe).
 
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -76,7 +79,7 @@ class LatticePlanner : public LocalPlanner {
  private:
   struct Node {
     double x, y, theta, v, w;  // state at the end of the step
-    double wall;               // Costmap::DistanceAt there
+    double wall;               // Costmap::DistanceAt there, or a lower bound beyond the band
     double g;                  // cost so far (s)
     double f;                  // g + heuristic
     int k;                     // steps from now
@@ -119,10 +122,30 @@ class LatticePlanner : public LocalPlanner {
   // Fills the route field (metres to the target round the walls).
   void BuildRoute(const Costmap& costmap, const Vec2& from, const Vec2& target);
   double Heuristic(double x, double y) const;
-  // Simulates `command` from `from`; false when it breaks a hard limit
-  // (escaping: a person's margin is a cost, escape_weight, not a limit).
-  bool Simulate(const Costmap& costmap, const Node& from, double v_cmd, double w_cmd,
-                const std::vector<int>& near, bool escaping, Node* to) const;
+  // cos and sin of a node's heading: once for all the commands tried from it.
+  struct Heading {
+    explicit Heading(double theta) : cos(std::cos(theta)), sin(std::sin(theta)) {}
+    double cos, sin;
+  };
+  // cos and sin of the half turn 0.5 w h (h: the substep, fixed), kept
+  // in turns_: w takes few values (the commands, and the ones on the way
+  // to them under the acceleration limit).
+  struct TurnEntry {
+    bool filled = false;
+    double w = 0.0, c = 1.0, s = 0.0;
+  };
+  const TurnEntry& HalfTurn(double w, double h) const {
+    uint64_t bits;
+    std::memcpy(&bits, &w, sizeof bits);
+    TurnEntry& e = turns_[((bits ^ (bits >> 32)) * 0x9E3779B97F4A7C15ull) >> (64 - kTurnBits)];
+    return e.filled && e.w == w ? e : FillTurn(e, w, h);
+  }
+  const TurnEntry& FillTurn(TurnEntry& e, double w, double h) const;
+  // Simulates `command` from `from` (heading: of from.theta); false when it
+  // breaks a hard limit (escaping: a person's margin is a cost,
+  // escape_weight, not a limit).
+  bool Simulate(const Costmap& costmap, const Node& from, const Heading& heading, double v_cmd,
+                double w_cmd, const std::vector<int>& near, bool escaping, Node* to) const;
   struct SearchResult {
     int best = -1;         // -1: none, 0: the root alone
     int expansions = 0;
@@ -158,6 +181,8 @@ class LatticePlanner : public LocalPlanner {
   int route_w_ = 0, route_h_ = 0;
   std::vector<float> route_;     // metres to the target; < 0: unreachable
   std::vector<Node> nodes_;
+  static constexpr int kTurnBits = 10;
+  mutable std::array<TurnEntry, 1 << kTurnBits> turns_{};  // HalfTurn's
   mutable std::vector<double> gap_scratch_;  // Simulate's, per near person (squared distance)
   // The last call's command (for switch_weight), none after Reset().
   bool has_last_command_ = false;
