@@ -245,9 +245,15 @@ TEST(SummaryTest, MetricMeansSkipUnknownAndFailedWherePathQuality) {
   const auto& names = EpisodeMetricColumns();
   for (size_t k = 0; k < names.size(); ++k) {
     const std::string name = names[k].name;
-    if (name == "curvature") EXPECT_DOUBLE_EQ(s[0].metrics[k], 0.2);
-    if (name == "personal_space_time_s") EXPECT_DOUBLE_EQ(s[0].metrics[k], 3.0);
-    if (name == "roughness") EXPECT_TRUE(std::isnan(s[0].metrics[k]));
+    if (name == "curvature") {
+      EXPECT_DOUBLE_EQ(s[0].metrics[k], 0.2);
+    }
+    if (name == "personal_space_time_s") {
+      EXPECT_DOUBLE_EQ(s[0].metrics[k], 3.0);
+    }
+    if (name == "roughness") {
+      EXPECT_TRUE(std::isnan(s[0].metrics[k]));
+    }
   }
   EXPECT_THAT(SummaryToCsv(s), ::testing::HasSubstr(",curvature,roughness,"));
 }

@@ -66,7 +66,9 @@ TEST_F(BlockageMemoryTest, APersonStandingInTheCorridorTurnsThePlanRound) {
   bool changed = false;
   for (int k = 0; k <= 45 && !changed; ++k) {  // 0.1 s steps
     changed = memory.Update(0.1 * k, robot, DynamicScanOf(robot, person));
-    if (k < 40) EXPECT_FALSE(changed) << "blocked after " << 0.1 * k << " s";
+    if (k < 40) {
+      EXPECT_FALSE(changed) << "blocked after " << 0.1 * k << " s";
+    }
   }
   ASSERT_TRUE(changed);
   EXPECT_GT(memory.num_blocked(), 0);

@@ -81,7 +81,9 @@ TEST_F(SpaceTimeTest, WaitsForAPersonComingThroughTheDoor) {
   // While they are in the door (x 5.5-6.5), the robot is not.
   for (size_t k = 0; k < way.size(); ++k) {
     const double person_x = 8.0 - 0.6 * std::min(k * StepS(), config_.prediction_s());
-    if (std::abs(person_x - 6.0) < 0.5) EXPECT_GT(std::abs(way[k].x() - 6.0), 0.5) << k;
+    if (std::abs(person_x - 6.0) < 0.5) {
+      EXPECT_GT(std::abs(way[k].x() - 6.0), 0.5) << k;
+    }
   }
 }
 
