@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -354,7 +353,6 @@ const LatticePlanner::TurnEntry& LatticePlanner::FillTurn(TurnEntry& e, double w
                                                           double h) const {
   CosSin(0.5 * w * h, &e.c, &e.s);
   e.w = w;
-  e.filled = true;
   return e;
 }
 

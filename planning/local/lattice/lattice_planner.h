@@ -130,15 +130,16 @@ class LatticePlanner : public LocalPlanner {
   // cos and sin of the half turn 0.5 w h (h: the substep, fixed), kept
   // in turns_: w takes few values (the commands, and the ones on the way
   // to them under the acceleration limit).
+  // An entry not yet filled holds w = 0's turn (cos 1, sin 0), which is
+  // CosSin's there: it is never wrong, only not yet kept.
   struct TurnEntry {
-    bool filled = false;
     double w = 0.0, c = 1.0, s = 0.0;
   };
   const TurnEntry& HalfTurn(double w, double h) const {
     uint64_t bits;
     std::memcpy(&bits, &w, sizeof bits);
     TurnEntry& e = turns_[((bits ^ (bits >> 32)) * 0x9E3779B97F4A7C15ull) >> (64 - kTurnBits)];
-    return e.filled && e.w == w ? e : FillTurn(e, w, h);
+    return e.w == w ? e : FillTurn(e, w, h);
   }
   const TurnEntry& FillTurn(TurnEntry& e, double w, double h) const;
   // Simulates `command` from `from` (heading: of from.theta); false when it
