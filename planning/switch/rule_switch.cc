@@ -21,8 +21,9 @@ struct Rule {
   int candidate = 0;
 };
 
-double Feature(SwitchCondition::Feature f, const SwitchObservation& o) {
-  switch (f) {
+double Feature(const SwitchCondition& c, const SwitchContext& context) {
+  const SwitchObservation& o = *context.observation;
+  switch (c.feature()) {
     case SwitchCondition::NEAREST_DYNAMIC_M:
       return o.nearest_dynamic_m;
     case SwitchCondition::NEAREST_STATIC_M:
@@ -35,13 +36,15 @@ double Feature(SwitchCondition::Feature f, const SwitchObservation& o) {
       return std::abs(o.velocity.v);
     case SwitchCondition::DYNAMIC_GROUPS:
       return o.dynamic_groups;
+    case SwitchCondition::PREDICTED_CLEARANCE_M:
+      return PredictedClearance(*context.input, c.horizon_s(), c.step_s());
     default:
       return 0.0;  // rejected by Create
   }
 }
 
-bool Holds(const SwitchCondition& c, const SwitchObservation& o) {
-  const double x = Feature(c.feature(), o);
+bool Holds(const SwitchCondition& c, const SwitchContext& context) {
+  const double x = Feature(c, context);
   switch (c.op()) {
     case SwitchCondition::LESS_EQUAL:
       return x <= c.threshold();
@@ -65,6 +68,16 @@ absl::Status CheckCondition(const SwitchCondition& c, const std::string& field) 
   }
   if (!c.has_threshold()) {
     return absl::InvalidArgumentError(absl::StrCat(field, ".threshold: not set"));
+  }
+  if (c.feature() == SwitchCondition::PREDICTED_CLEARANCE_M) {
+    if (!(c.horizon_s() > 0)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(field, ".horizon_s = ", c.horizon_s(), ": must be > 0"));
+    }
+    if (!(c.step_s() > 0)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(field, ".step_s = ", c.step_s(), ": must be > 0"));
+    }
   }
   return absl::OkStatus();
 }
@@ -118,7 +131,7 @@ class RuleSwitch : public PlannerSwitch {
     for (const Rule& rule : rules_) {
       bool all = true;
       for (const SwitchCondition& c : rule.all_of) {
-        all = all && Holds(c, *context.observation);
+        all = all && Holds(c, context);
       }
       if (all) return rule.candidate;
     }

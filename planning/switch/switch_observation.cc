@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace aio {
 namespace {
@@ -49,6 +50,27 @@ SwitchObservation MakeSwitchObservation(const LocalPlanInput& input,
   // Every beam dynamic and no jump anywhere: one thing all round.
   if (o.dynamic_groups == 0 && o.dynamic_beams > 0) o.dynamic_groups = 1;
   return o;
+}
+
+double PredictedClearance(const LocalPlanInput& input, double horizon_s,
+                          double step_s) {
+  double best = std::numeric_limits<double>::infinity();
+  if (input.obstacles == nullptr || input.obstacles->empty()) return best;
+  Vec2 robot = input.pose.position();
+  double heading = input.pose.theta;
+  const int steps = static_cast<int>(std::floor(horizon_s / step_s + 1e-9));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * step_s;
+    for (const DynamicObstacle& o : *input.obstacles) {
+      const Vec2 person = o.position + o.velocity * t;
+      best = std::min(best, (person - robot).norm() - o.radius);
+    }
+    // On along the arc to the next step (midpoint heading).
+    const double mid = heading + 0.5 * input.velocity.w * step_s;
+    robot += input.velocity.v * step_s * Vec2(std::cos(mid), std::sin(mid));
+    heading += input.velocity.w * step_s;
+  }
+  return best;
 }
 
 }  // namespace aio

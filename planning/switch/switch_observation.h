@@ -41,4 +41,11 @@ SwitchObservation MakeSwitchObservation(const LocalPlanInput& input,
                                         const Scan& static_scan,
                                         const Scan& dynamic_scan);
 
+// The smallest clearance (centre distance less the person's radius) between
+// the robot, driving on at input.velocity's (v, w) from input.pose, and
+// each of input.obstacles walking on at constant velocity, at t = 0,
+// step_s, ..., horizon_s; infinity when there are none (or no list).
+double PredictedClearance(const LocalPlanInput& input, double horizon_s,
+                          double step_s);
+
 }  // namespace aio

@@ -1,6 +1,8 @@
 // The rule switch on hand-built scans: the original "simple all in one"
 // default, ordered general rules, and config errors that name the field.
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -131,6 +133,53 @@ TEST(RuleSwitchTest, DynamicGroupsCountsPeopleInView) {
   EXPECT_EQ(ChooseOn(*sw, o, input), 1);
   dyn.ranges[30] = dyn.ranges[31] = dyn.ranges[32] = 4.5f;  // three in view
   EXPECT_EQ(ChooseOn(*sw, MakeSwitchObservation(input, st, dyn), input), 0);
+}
+
+// Someone about to cross the robot's way is near in prediction while still
+// far in the scan: a person 2 m to the side walking at 1 m/s towards the
+// line the robot drives along at 0.3 m/s.
+TEST(RuleSwitchTest, PredictedClearanceSeesWhoIsAboutToComeClose) {
+  LocalPlanInput input;
+  input.pose = Pose2{0, 0, 0};
+  input.velocity = Twist{0.3, 0.0};
+  EXPECT_EQ(PredictedClearance(input, 3.0, 0.1),
+            std::numeric_limits<double>::infinity());  // no list
+  std::vector<DynamicObstacle> people(1);
+  people[0].position = Vec2(0.6, -2.0);
+  people[0].velocity = Vec2(0.0, 1.0);
+  people[0].radius = 0.3;
+  input.obstacles = &people;
+  // At t = 2 s the person is at (0.6, 0) and so is the robot.
+  EXPECT_NEAR(PredictedClearance(input, 3.0, 0.1), -0.3, 1e-9);
+  // Over the next second only: the person is still 1 m off the line,
+  // the robot 0.3 m along it.
+  EXPECT_NEAR(PredictedClearance(input, 1.0, 0.1), std::hypot(0.3, 1.0) - 0.3, 1e-9);
+  // Walking away: the clearance now is the smallest.
+  people[0].velocity = Vec2(0.0, -1.0);
+  EXPECT_NEAR(PredictedClearance(input, 3.0, 0.1), std::hypot(0.6, 2.0) - 0.3, 1e-9);
+  // Turning on the spot at w: the robot does not move.
+  input.velocity = Twist{0.0, 1.0};
+  people[0].velocity = Vec2(0.0, 0.0);
+  EXPECT_NEAR(PredictedClearance(input, 3.0, 0.1), std::hypot(0.6, 2.0) - 0.3, 1e-9);
+
+  // In a rule: MPC in the open unless someone is about to come within
+  // 0.5 m; the scan sees nobody within 1.9 m either way.
+  auto sw = Make(R"pb(rule {
+    rules {
+      all_of { feature: PREDICTED_CLEARANCE_M op: GREATER threshold: 0.5 horizon_s: 3 }
+      use: "mpc"
+    }
+    otherwise: "lattice"
+  })pb", {"lattice", "mpc"});
+  ASSERT_NE(sw, nullptr);
+  const Scan st = Uniform(3.0f);
+  Scan dyn = Uniform(4.5f);
+  for (int i = 280; i < 290; ++i) dyn.ranges[i] = 1.9f;
+  input.velocity = Twist{0.3, 0.0};
+  people[0].velocity = Vec2(0.0, 1.0);
+  EXPECT_EQ(ChooseOn(*sw, MakeSwitchObservation(input, st, dyn), input), 0);
+  people[0].velocity = Vec2(0.0, -1.0);
+  EXPECT_EQ(ChooseOn(*sw, MakeSwitchObservation(input, st, dyn), input), 1);
 }
 
 TEST(RuleSwitchTest, ErrorsNameTheFieldAndValue) {
