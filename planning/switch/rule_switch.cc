@@ -3,6 +3,7 @@
 // it is the original All-in-One "simple all in one" switch: DRL when the
 // nearest dynamic beam is within 1.1 m, else TEB.
 
+#include <cmath>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
@@ -37,7 +38,8 @@ double Feature(const SwitchCondition& c, const SwitchContext& context) {
     case SwitchCondition::DYNAMIC_GROUPS:
       return o.dynamic_groups;
     case SwitchCondition::PREDICTED_CLEARANCE_M:
-      return PredictedClearance(*context.input, c.horizon_s(), c.step_s());
+      return PredictedClearance(*context.input, c.horizon_s(), c.step_s(),
+                                c.min_crossing_angle_rad());
     default:
       return 0.0;  // rejected by Create
   }
@@ -77,6 +79,11 @@ absl::Status CheckCondition(const SwitchCondition& c, const std::string& field) 
     if (!(c.step_s() > 0)) {
       return absl::InvalidArgumentError(
           absl::StrCat(field, ".step_s = ", c.step_s(), ": must be > 0"));
+    }
+    if (!(c.min_crossing_angle_rad() >= 0 && c.min_crossing_angle_rad() <= M_PI / 2)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(field, ".min_crossing_angle_rad = ", c.min_crossing_angle_rad(),
+                       ": must be in [0, pi/2]"));
     }
   }
   return absl::OkStatus();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace aio {
 namespace {
@@ -53,17 +54,29 @@ SwitchObservation MakeSwitchObservation(const LocalPlanInput& input,
 }
 
 double PredictedClearance(const LocalPlanInput& input, double horizon_s,
-                          double step_s) {
+                          double step_s, double min_crossing_angle_rad) {
   double best = std::numeric_limits<double>::infinity();
   if (input.obstacles == nullptr || input.obstacles->empty()) return best;
+  // |cos| of the angle between a person's walking line and the heading's
+  // at most this: crossing steeply enough.
+  const double max_abs_cos = std::cos(min_crossing_angle_rad);
+  const Vec2 forward(std::cos(input.pose.theta), std::sin(input.pose.theta));
+  std::vector<const DynamicObstacle*> counted;
+  for (const DynamicObstacle& o : *input.obstacles) {
+    if (min_crossing_angle_rad > 0) {
+      const double speed = o.velocity.norm();
+      if (speed <= 0 || std::abs(o.velocity.dot(forward)) > max_abs_cos * speed) continue;
+    }
+    counted.push_back(&o);
+  }
   Vec2 robot = input.pose.position();
   double heading = input.pose.theta;
   const int steps = static_cast<int>(std::floor(horizon_s / step_s + 1e-9));
-  for (int k = 0; k <= steps; ++k) {
+  for (int k = 0; k <= steps && !counted.empty(); ++k) {
     const double t = k * step_s;
-    for (const DynamicObstacle& o : *input.obstacles) {
-      const Vec2 person = o.position + o.velocity * t;
-      best = std::min(best, (person - robot).norm() - o.radius);
+    for (const DynamicObstacle* o : counted) {
+      const Vec2 person = o->position + o->velocity * t;
+      best = std::min(best, (person - robot).norm() - o->radius);
     }
     // On along the arc to the next step (midpoint heading).
     const double mid = heading + 0.5 * input.velocity.w * step_s;

@@ -45,7 +45,10 @@ SwitchObservation MakeSwitchObservation(const LocalPlanInput& input,
 // the robot, driving on at input.velocity's (v, w) from input.pose, and
 // each of input.obstacles walking on at constant velocity, at t = 0,
 // step_s, ..., horizon_s; infinity when there are none (or no list).
+// With min_crossing_angle_rad > 0 only the people whose velocity's line
+// meets the robot's heading at that angle or more count (the standing
+// ones not).
 double PredictedClearance(const LocalPlanInput& input, double horizon_s,
-                          double step_s);
+                          double step_s, double min_crossing_angle_rad = 0.0);
 
 }  // namespace aio

@@ -157,6 +157,15 @@ TEST(RuleSwitchTest, PredictedClearanceSeesWhoIsAboutToComeClose) {
   // Walking away: the clearance now is the smallest.
   people[0].velocity = Vec2(0.0, -1.0);
   EXPECT_NEAR(PredictedClearance(input, 3.0, 0.1), std::hypot(0.6, 2.0) - 0.3, 1e-9);
+  // Only people crossing the robot's way: the one walking away crosses
+  // at 90 degrees and counts; walking head-on (along -x) it does not,
+  // nor standing.
+  EXPECT_NEAR(PredictedClearance(input, 3.0, 0.1, M_PI / 4), std::hypot(0.6, 2.0) - 0.3, 1e-9);
+  people.push_back(DynamicObstacle{Vec2(2.0, 0.0), Vec2(-1.0, 0.1), 0.3, Vec2::Zero()});
+  people.push_back(DynamicObstacle{Vec2(0.9, 0.0), Vec2(0.0, 0.0), 0.3, Vec2::Zero()});
+  EXPECT_NEAR(PredictedClearance(input, 3.0, 0.1, M_PI / 4), std::hypot(0.6, 2.0) - 0.3, 1e-9);
+  EXPECT_NEAR(PredictedClearance(input, 3.0, 0.1), -0.3, 1e-9);  // everyone
+  people.resize(1);
   // Turning on the spot at w: the robot does not move.
   input.velocity = Twist{0.0, 1.0};
   people[0].velocity = Vec2(0.0, 0.0);
