@@ -444,7 +444,7 @@ def plot_training(runs, out_dir, title):
             ax_rate.plot(x, rolling([r["success_rate"] for r in metrics], window),
                          color="#2ca02c", lw=1, alpha=0.7, label="training episodes: success")
             ax_rate.plot(x, rolling([r["collision_rate"] for r in metrics], window),
-                         color="#d62728", lw=1, alpha=0.7, label="training episodes: collision")
+                         color="#d62728", lw=1, alpha=0.7, label="training episodes: ended by a collision")
         if evals:
             ex = [r["env_steps"] for r in evals]
             ax_rate.plot(ex, [r["success_rate"] for r in evals], marker="o", ms=3,
