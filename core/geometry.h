@@ -33,6 +33,16 @@ struct Twist {
   double w = 0.0;  // rad/s, counter-clockwise
 };
 
+// One step of the unicycle at `c` over dt, the heading taken at the step's
+// middle (second-order accurate on the arc); the heading is not wrapped.
+inline void AdvanceMidpoint(const Twist& c, double dt, double* x, double* y,
+                            double* theta) {
+  const double mid = *theta + 0.5 * c.w * dt;
+  *x += c.v * std::cos(mid) * dt;
+  *y += c.v * std::sin(mid) * dt;
+  *theta += c.w * dt;
+}
+
 // A moving disc as perceived or simulated (pedestrian or obstacle).
 struct DynamicObstacle {
   Vec2 position = Vec2::Zero();  // m, world frame

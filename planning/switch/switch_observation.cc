@@ -69,19 +69,15 @@ double PredictedClearance(const LocalPlanInput& input, double horizon_s,
     }
     counted.push_back(&o);
   }
-  Vec2 robot = input.pose.position();
-  double heading = input.pose.theta;
+  double x = input.pose.x, y = input.pose.y, heading = input.pose.theta;
   const int steps = static_cast<int>(std::floor(horizon_s / step_s + 1e-9));
   for (int k = 0; k <= steps && !counted.empty(); ++k) {
     const double t = k * step_s;
     for (const DynamicObstacle* o : counted) {
       const Vec2 person = o->position + o->velocity * t;
-      best = std::min(best, (person - robot).norm() - o->radius);
+      best = std::min(best, (person - Vec2(x, y)).norm() - o->radius);
     }
-    // On along the arc to the next step (midpoint heading).
-    const double mid = heading + 0.5 * input.velocity.w * step_s;
-    robot += input.velocity.v * step_s * Vec2(std::cos(mid), std::sin(mid));
-    heading += input.velocity.w * step_s;
+    AdvanceMidpoint(input.velocity, step_s, &x, &y, &heading);
   }
   return best;
 }

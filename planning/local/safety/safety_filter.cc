@@ -117,15 +117,6 @@ int Steps(double horizon_s, double step_s) {
   return std::max(1, static_cast<int>(std::ceil(horizon_s / step_s - 1e-9)));
 }
 
-// One step of the unicycle; midpoint heading: second-order accurate on the
-// arc.
-void Advance(const Twist& c, double dt, double* x, double* y, double* th) {
-  const double mid = *th + 0.5 * c.w * dt;
-  *x += c.v * std::cos(mid) * dt;
-  *y += c.v * std::sin(mid) * dt;
-  *th += c.w * dt;
-}
-
 // Smallest margins over a rollout's steps 1..K of `horizon_s`, the
 // command of each step `command_at(heading)` (robot frame).
 template <typename CommandAt>
@@ -136,7 +127,7 @@ Margins Clearance(const planning::SafetyFilterConfig& config, double horizon_s,
   double x = 0.0, y = 0.0, th = 0.0;
   Margins worst;
   for (int k = 1, n = Steps(horizon_s, dt); k <= n; ++k) {
-    Advance(command_at(th), dt, &x, &y, &th);
+    AdvanceMidpoint(command_at(th), dt, &x, &y, &th);
     worst.Include(MarginsAt(Vec2(x, y), k * dt, returns, discs));
   }
   return worst;
