@@ -477,6 +477,14 @@ def plot_training(runs, out_dir, title):
     ax_rate.legend(fontsize=7, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2,
                    frameon=False)
     ax_stage.yaxis.set_major_locator(MaxNLocator(integer=True))
+    lo, hi = ax_stage.get_ylim()
+    if hi - lo < 1.0:  # one stage all along: whole-number ticks round it
+        mid = round((lo + hi) / 2)
+        ax_stage.set_ylim(mid - 0.5, mid + 0.5)
+        ax_stage.set_yticks([mid])
+        if mid == 0:
+            ax_stage.text(0.5, 0.6, "one stage (no curriculum)", transform=ax_stage.transAxes,
+                          ha="center", fontsize=8, color="#555555")
     if not single:
         ax_ret.legend(fontsize=7)
     fig.suptitle(title, fontsize=10)
