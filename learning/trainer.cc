@@ -674,10 +674,12 @@ absl::Status ValidateTrainSpec(const learning::TrainSpec& spec) {
         "init_value_warmup_updates = ", spec.init_value_warmup_updates(),
         ": must be >= 0"));
   }
-  if (spec.init_value_warmup_updates() > 0 && spec.init_policy_path().empty()) {
+  if (spec.init_value_warmup_updates() > 0 && spec.init_policy_path().empty() &&
+      spec.imitation().rounds() == 0) {
     return absl::InvalidArgumentError(
-        "init_value_warmup_updates is set but init_policy_path is not: there "
-        "is no warm-started policy to keep while the critic warms up");
+        "init_value_warmup_updates is set but neither init_policy_path nor "
+        "imitation.rounds is: there is no warm-started policy to keep while "
+        "the critic warms up");
   }
   return ValidateExperimentSpec(spec.world(), "world");
 }

@@ -240,7 +240,8 @@ TEST(TrainerTest, WarmStartsFromAnExportedPolicy) {
         << first->parameters(i).name();
   }
 
-  // A missing file and a warm-up with nothing to warm up are named.
+  // A missing file and a warm-up with nothing to warm up (no policy to
+  // load, no imitation rounds) are named.
   warm.set_init_policy_path(tmp + "/nowhere.pb");
   opt.out_dir = tmp + "/missing";
   s = Train(warm, opt);

@@ -305,6 +305,28 @@ TEST(LearnedSwitchImitationTest, CloningTheOracleLearnsTheCandidateThatDoesNotCo
   ASSERT_TRUE(h.ok()) << h.status();
   EXPECT_EQ(h->trainer().imitation_rounds(), 2);
   EXPECT_EQ(h->trainer().updates(), 0);
+
+  // PPO after the rounds, its critic warming up alone first
+  // (init_value_warmup_updates, allowed without init_policy_path when there
+  // are imitation rounds): the policy after that update is the clone.
+  absl::StatusOr<learning::ExportedPolicy> cloned =
+      ReadExportedPolicy(opt.out_dir + "/policy.pb");
+  ASSERT_TRUE(cloned.ok()) << cloned.status();
+  spec.set_init_value_warmup_updates(1);
+  spec.set_total_env_steps(512 + 4 * 32);  // one rollout of the 4 envs
+  s = Train(spec, opt);
+  ASSERT_TRUE(s.ok()) << s;
+  h = ReadCheckpointHeader(opt.out_dir + "/checkpoints/ckpt_00000001.ckpt");
+  ASSERT_TRUE(h.ok()) << h.status();
+  EXPECT_EQ(h->trainer().updates(), 1);
+  absl::StatusOr<learning::ExportedPolicy> warmed =
+      ReadExportedPolicy(opt.out_dir + "/policy.pb");
+  ASSERT_TRUE(warmed.ok()) << warmed.status();
+  ASSERT_EQ(warmed->parameters_size(), cloned->parameters_size());
+  for (int i = 0; i < cloned->parameters_size(); ++i) {
+    EXPECT_EQ(warmed->parameters(i).SerializeAsString(), cloned->parameters(i).SerializeAsString())
+        << cloned->parameters(i).name();
+  }
 }
 
 }  // namespace
