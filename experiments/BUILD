@@ -75,6 +75,7 @@ cc_library(
         "//planning/local:local_planner_registry",
         "//proto:experiment_spec_cc_proto",
         "//proto:experiment_spec_validation",
+        "//proto:planner_references",
         "//proto:spec_conversions",
         "//proto:text_spec",
         "//sim",

@@ -28,6 +28,7 @@
 #include "planning/local/local_planner_registry.h"
 #include "proto/spec_conversions.h"
 #include "proto/experiment_spec_validation.h"
+#include "proto/planner_references.h"
 #include "proto/text_spec.h"
 #include "sim/world_map.h"
 
@@ -125,6 +126,7 @@ namespace {
 // planner (each must be accepted by its factory before anything runs).
 absl::StatusOr<std::vector<std::string>> ResolveAndCheck(
     const RunOptions& options, proto::ExperimentSpec* spec) {
+  RETURN_IF_ERROR(ResolvePlannerReferences(spec, options.spec_source));
   ResolveSpecDefaults(spec);
   RETURN_IF_ERROR(ValidateExperimentSpec(*spec, options.spec_source));
   if (spec->worlds_size() == 0 || spec->planners_size() == 0) {

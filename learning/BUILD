@@ -51,6 +51,7 @@ cc_library(
         "//learning/ppo:policy_model",
         "//learning/ppo:ppo_agent",
         "//proto:experiment_spec_validation",
+        "//proto:planner_references",
         "//proto:text_spec",
         "//third_party:absl",
     ],

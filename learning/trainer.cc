@@ -22,6 +22,7 @@
 #include "learning/ppo/policy_model.h"
 #include "learning/ppo/ppo_agent.h"
 #include "proto/experiment_spec_validation.h"
+#include "proto/planner_references.h"
 #include "proto/text_spec.h"
 
 namespace aio {
@@ -684,8 +685,10 @@ absl::Status ValidateTrainSpec(const learning::TrainSpec& spec) {
   return ValidateExperimentSpec(spec.world(), "world");
 }
 
-absl::Status Train(const learning::TrainSpec& spec,
+absl::Status Train(const learning::TrainSpec& given,
                    const TrainOptions& options) {
+  learning::TrainSpec spec = given;
+  RETURN_IF_ERROR(ResolvePlannerReferences(spec.mutable_world(), "train spec", "world."));
   RETURN_IF_ERROR(ValidateTrainSpec(spec));
   if (options.out_dir.empty())
     return absl::InvalidArgumentError("--out is required");

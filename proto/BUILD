@@ -44,6 +44,7 @@ cc_library(
     srcs = ["text_spec.cc"],
     hdrs = ["text_spec.h"],
     deps = [
+        ":planner_references",
         "//core:file_io",
         "//core:status_macros",
         "//third_party:absl",
@@ -58,6 +59,27 @@ cc_library(
     deps = [
         ":experiment_spec_cc_proto",
         "//third_party:absl",
+    ],
+)
+
+cc_library(
+    name = "planner_references",
+    srcs = ["planner_references.cc"],
+    hdrs = ["planner_references.h"],
+    deps = [
+        ":experiment_spec_cc_proto",
+        "//third_party:absl",
+    ],
+)
+
+cc_test(
+    name = "planner_references_test",
+    srcs = ["test/planner_references_test.cc"],
+    deps = [
+        ":experiment_spec_cc_proto",
+        ":planner_references",
+        ":text_spec",
+        "//third_party:gtest_main",
     ],
 )
 

@@ -26,6 +26,12 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> CreateLocalPlanner(
         "planner '", config.name(), "': no planner kind set (one of: ",
         absl::StrJoin(RegisteredLocalPlanners(), ", "), ")"));
   }
+  if (config.kind_case() == proto::LocalPlannerConfig::kSameAs) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "planner '", config.name(), "': same_as \"", config.same_as(),
+        "\" is not resolved: a spec's references are resolved when the runner or the "
+        "trainer loads it (proto/planner_references.h)"));
+  }
   const Registry::Entry* entry =
       Registry::Get().Find(static_cast<int>(config.kind_case()));
   if (entry == nullptr) {
