@@ -264,5 +264,25 @@ TEST(TrainerTest, RejectsBadSpec) {
   EXPECT_NE(s.message().find("num_envs = 0"), std::string::npos) << s;
 }
 
+// A train spec's world may name its rows (same_as) like any experiment
+// spec: resolved when read, a bad name refused with its path from the root.
+TEST(TrainerTest, ResolvesPlannerReferencesInItsWorld) {
+  learning::TrainSpec spec;
+  const std::string rows = R"pb(
+    planners { name: "line" straight_line { heading_gain: 2 } }
+    planners { aio { switch { learned {} } candidates { same_as: "line" } } }
+  )pb";
+  ASSERT_TRUE(ParseTextSpec(absl::StrCat("world {", rows, "}"), "train.textproto", &spec).ok());
+  const proto::LocalPlannerConfig& candidate = spec.world().planners(1).aio().candidates(0);
+  EXPECT_FALSE(candidate.has_name());
+  EXPECT_DOUBLE_EQ(candidate.straight_line().heading_gain(), 2.0);
+  const absl::Status s = ParseTextSpec(absl::StrCat("world {", rows, "planners { same_as: \"lin\" } }"),
+                                       "train.textproto", &spec);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("train.textproto: world.planners[2].same_as = \"lin\""),
+            std::string::npos)
+      << s;
+}
+
 }  // namespace
 }  // namespace aio
