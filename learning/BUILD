@@ -126,6 +126,7 @@ cc_binary(
         "//learning/planners/drl:drl_planner",
         "//planning/local:local_planner_registry",
         "//planning/local/straight_line:straight_line_planner",
+        "//proto:planner_references",
         "//proto:text_spec",
         "//third_party:absl_flags",
     ],

@@ -20,6 +20,7 @@
 #include "learning/env/vec_env.h"
 #include "learning/train_spec.pb.h"
 #include "planning/local/local_planner_registry.h"
+#include "proto/planner_references.h"
 #include "proto/text_spec.h"
 
 ABSL_FLAG(std::string, spec, "learning/models/drl/arena_eval.textproto",
@@ -84,6 +85,10 @@ int Main() {
       ReadTextSpecFile(ResolveInputPath(absl::GetFlag(FLAGS_spec)), &spec);
   if (!read.ok())
     return std::fprintf(stderr, "%s\n", read.ToString().c_str()), 1;
+  // Before a row is picked out of the world: a candidate may name another.
+  const absl::Status refs = ResolvePlannerReferences(
+      spec.mutable_world(), absl::GetFlag(FLAGS_spec), "world.");
+  if (!refs.ok()) return std::fprintf(stderr, "%s\n", refs.ToString().c_str()), 1;
   const int episodes = absl::GetFlag(FLAGS_episodes) > 0
                            ? absl::GetFlag(FLAGS_episodes)
                            : spec.world().episodes();

@@ -44,7 +44,6 @@ cc_library(
     srcs = ["text_spec.cc"],
     hdrs = ["text_spec.h"],
     deps = [
-        ":planner_references",
         "//core:file_io",
         "//core:status_macros",
         "//third_party:absl",

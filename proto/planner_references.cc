@@ -108,40 +108,4 @@ absl::Status ResolvePlannerReferences(proto::ExperimentSpec* spec,
   return Resolver(spec, source_name, field_prefix).ResolveAll();
 }
 
-namespace {
-
-absl::Status ResolveWithin(google::protobuf::Message* message, absl::string_view source,
-                           const std::string& prefix) {
-  if (auto* spec = google::protobuf::DynamicCastToGenerated<proto::ExperimentSpec>(message)) {
-    return ResolvePlannerReferences(spec, source, prefix);
-  }
-  const google::protobuf::Reflection* r = message->GetReflection();
-  std::vector<const google::protobuf::FieldDescriptor*> fields;
-  r->ListFields(*message, &fields);
-  for (const google::protobuf::FieldDescriptor* f : fields) {
-    if (f->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE) continue;
-    if (f->is_repeated()) {
-      for (int i = 0; i < r->FieldSize(*message, f); ++i) {
-        if (absl::Status s = ResolveWithin(r->MutableRepeatedMessage(message, f, i), source,
-                                           absl::StrCat(prefix, f->name(), "[", i, "]."));
-            !s.ok()) {
-          return s;
-        }
-      }
-    } else if (absl::Status s = ResolveWithin(r->MutableMessage(message, f), source,
-                                              absl::StrCat(prefix, f->name(), "."));
-               !s.ok()) {
-      return s;
-    }
-  }
-  return absl::OkStatus();
-}
-
-}  // namespace
-
-absl::Status ResolvePlannerReferencesIn(google::protobuf::Message* message,
-                                        absl::string_view source_name) {
-  return ResolveWithin(message, source_name, "");
-}
-
 }  // namespace aio

@@ -9,12 +9,15 @@
 // (unset: the kind's default label) and `episodes`. Errors name the source,
 // the field path and the value: a name no row has, a referring config that
 // also sets `safety` (the row's filter is the one taken), a cycle.
+//
+// The runner, the trainer and the training environment resolve the spec
+// they are given, after a sweep has set its point's fields: a sweep axis
+// over a row's field reaches every config that is `same_as` that row.
 
 #include <string>
 
 #include "absl/status/status.h"
 #include "absl/strings/string_view.h"
-#include "google/protobuf/message.h"
 #include "proto/experiment_spec.pb.h"
 
 namespace aio {
@@ -25,10 +28,5 @@ absl::Status ResolvePlannerReferences(proto::ExperimentSpec* spec,
                                       absl::string_view source_name,
                                       absl::string_view field_prefix = "");
 
-// The same for every ExperimentSpec inside `message` (itself, a train
-// spec's `world`, a sweep's base): what ParseTextSpec does to every spec
-// it reads, so that no reader sees a `same_as`.
-absl::Status ResolvePlannerReferencesIn(google::protobuf::Message* message,
-                                        absl::string_view source_name);
 
 }  // namespace aio

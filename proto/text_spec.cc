@@ -10,7 +10,6 @@
 #include "core/status_macros.h"
 #include "google/protobuf/io/tokenizer.h"
 #include "google/protobuf/text_format.h"
-#include "proto/planner_references.h"
 
 namespace aio {
 namespace {
@@ -47,7 +46,7 @@ absl::Status ParseTextSpec(absl::string_view text, absl::string_view source_name
   out->Clear();
   const bool ok =
       parser.ParseFromString(std::string(text), out) && collector.errors().empty();
-  if (ok) return ResolvePlannerReferencesIn(out, source_name);
+  if (ok) return absl::OkStatus();
   if (collector.errors().empty()) {
     return absl::InvalidArgumentError(
         absl::StrCat(source_name, ": not a valid ", out->GetTypeName()));

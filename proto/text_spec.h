@@ -3,8 +3,6 @@
 //
 // ParseTextSpec: returns InvalidArgument "<source>:<line>:<col>: <problem>"
 // (1-based line and column) for syntax errors, unknown fields and bad values.
-// Every experiment spec in what was read has its planner references
-// (`same_as`) resolved (proto/planner_references.h).
 // ReadTextSpecFile: as above, or NotFound naming the path.
 // WriteTextSpecFileAtomic: writes <path>.tmp and renames it over <path>.
 

@@ -33,6 +33,7 @@ cc_test(
         "//learning/env:nav_env",
         "//proto:experiment_spec_cc_proto",
         "//proto:experiment_spec_validation",
+        "//proto:planner_references",
         "//proto:spec_conversions",
         "//proto:text_spec",
         "//sim:episode_layout",

@@ -17,6 +17,7 @@
 #include "planning/local/local_planner_registry.h"
 #include "proto/experiment_spec.pb.h"
 #include "proto/experiment_spec_validation.h"
+#include "proto/planner_references.h"
 #include "proto/spec_conversions.h"
 #include "proto/text_spec.h"
 #include "sim/episode_layout.h"
@@ -32,6 +33,8 @@ TEST_P(ShippedSpecTest, LoadsBuildsWorldsAndPlanners) {
   proto::ExperimentSpec spec;
   const absl::Status read = ReadTextSpecFile(path, &spec);
   ASSERT_TRUE(read.ok()) << read;
+  const absl::Status refs = ResolvePlannerReferences(&spec, path);
+  ASSERT_TRUE(refs.ok()) << refs;
   const absl::Status valid = ValidateExperimentSpec(spec, path);
   ASSERT_TRUE(valid.ok()) << valid;
   ASSERT_GT(spec.worlds_size(), 0);

@@ -48,6 +48,7 @@ cc_library(
         "//core:status_macros",
         "//episode:episode_loop",
         "//learning/planners/rlca:safety_policy",
+        "//proto:planner_references",
         "//proto:spec_conversions",
         "//learning:train_spec_cc_proto",
         "//learning/ppo:ppo_state_cc_proto",

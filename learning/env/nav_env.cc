@@ -12,6 +12,7 @@
 #include "planning/switch/commanded_switch.h"
 #include "planning/local/safety/safety_filter.h"
 #include "planning/switch/switching_planner.h"
+#include "proto/planner_references.h"
 #include "proto/spec_conversions.h"
 #include "sim/episode_layout.h"
 
@@ -130,7 +131,9 @@ NavEnv::NavEnv(const learning::TrainSpec& spec, int env_index, uint64_t salt)
 NavEnv::~NavEnv() = default;
 
 absl::StatusOr<std::unique_ptr<NavEnv>> NavEnv::Create(
-    const learning::TrainSpec& spec, int env_index, uint64_t salt) {
+    const learning::TrainSpec& given, int env_index, uint64_t salt) {
+  learning::TrainSpec spec = given;
+  RETURN_IF_ERROR(ResolvePlannerReferences(spec.mutable_world(), "train spec", "world."));
   RETURN_IF_ERROR(ValidateEnvSpec(spec));
   std::unique_ptr<NavEnv> env(new NavEnv(spec, env_index, salt));
   RETURN_IF_ERROR(env->Init());

@@ -265,21 +265,21 @@ TEST(TrainerTest, RejectsBadSpec) {
 }
 
 // A train spec's world may name its rows (same_as) like any experiment
-// spec: resolved when read, a bad name refused with its path from the root.
-TEST(TrainerTest, ResolvesPlannerReferencesInItsWorld) {
+// spec; the trainer resolves them, a bad name is refused with its path.
+TEST(TrainerTest, RefusesAPlannerReferenceToNoRow) {
   learning::TrainSpec spec;
-  const std::string rows = R"pb(
+  ASSERT_TRUE(ParseTextSpec(kSpec, "trainer_test", &spec).ok());
+  proto::ExperimentSpec rows;
+  ASSERT_TRUE(ParseTextSpec(R"pb(
     planners { name: "line" straight_line { heading_gain: 2 } }
-    planners { aio { switch { learned {} } candidates { same_as: "line" } } }
-  )pb";
-  ASSERT_TRUE(ParseTextSpec(absl::StrCat("world {", rows, "}"), "train.textproto", &spec).ok());
-  const proto::LocalPlannerConfig& candidate = spec.world().planners(1).aio().candidates(0);
-  EXPECT_FALSE(candidate.has_name());
-  EXPECT_DOUBLE_EQ(candidate.straight_line().heading_gain(), 2.0);
-  const absl::Status s = ParseTextSpec(absl::StrCat("world {", rows, "planners { same_as: \"lin\" } }"),
-                                       "train.textproto", &spec);
+    planners { aio { candidates { same_as: "lin" } } }
+  )pb", "rows", &rows).ok());
+  spec.mutable_world()->MergeFrom(rows);
+  TrainOptions opt = QuietRun(std::string(std::getenv("TEST_TMPDIR")) + "/refs", 1);
+  const absl::Status s = Train(spec, opt);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("train.textproto: world.planners[2].same_as = \"lin\""),
+  EXPECT_NE(s.message().find("world.planners[1].aio.candidates[0].same_as = \"lin\": no "
+                             "planner row has that name (named rows: line)"),
             std::string::npos)
       << s;
 }

@@ -12,7 +12,7 @@
 namespace aio {
 namespace {
 
-// The spec as written, references unresolved (ParseTextSpec resolves them).
+// The spec as written (ParseTextSpec leaves references as they are).
 proto::ExperimentSpec Parse(const std::string& text) {
   proto::ExperimentSpec spec;
   EXPECT_TRUE(google::protobuf::TextFormat::ParseFromString(text, &spec)) << text;
@@ -82,11 +82,6 @@ TEST(PlannerReferencesTest, CandidatesBecomeTheNamedRowsUnderTheirOwnNames) {
     }
   )pb");
   EXPECT_EQ(ToTextSpec(spec.planners(2)), ToTextSpec(by_hand.planners(2)));
-
-  // What every reader of a spec gets: ParseTextSpec resolves them.
-  proto::ExperimentSpec read;
-  ASSERT_TRUE(ParseTextSpec(text, "refs_test", &read).ok());
-  EXPECT_EQ(ToTextSpec(read), ToTextSpec(spec));
 }
 
 TEST(PlannerReferencesTest, BadReferencesNameTheFieldAndValue) {
@@ -124,15 +119,13 @@ TEST(PlannerReferencesTest, BadReferencesNameTheFieldAndValue) {
   )pb");
   EXPECT_NE(m.find("self -> self"), std::string::npos) << m;
 
-  // Within a train spec: the path from its root; read: the file's name.
+  // Within a train spec: the path from its root.
   proto::ExperimentSpec world = Parse(R"pb(planners { same_as: "none" })pb");
-  absl::Status s = ResolvePlannerReferences(&world, "train.textproto", "world.");
-  EXPECT_NE(s.message().find("train.textproto: world.planners[0].same_as = \"none\""),
-            std::string::npos) << s;
-  proto::ExperimentSpec read;
-  s = ParseTextSpec(R"pb(planners { same_as: "none" })pb", "spec.textproto", &read);
-  EXPECT_NE(s.message().find("spec.textproto: planners[0].same_as = \"none\": no planner row"),
-            std::string::npos) << s;
+  const absl::Status s = ResolvePlannerReferences(&world, "train.textproto", "world.");
+  EXPECT_NE(s.message().find(
+                "train.textproto: world.planners[0].same_as = \"none\": no planner row"),
+            std::string::npos)
+      << s;
 }
 
 }  // namespace
