@@ -4,6 +4,8 @@
 // training spec (train_*) parses, validates, and its first environment
 // builds (maps, candidates) and starts an episode.
 
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -55,14 +57,41 @@ TEST_P(ShippedSpecTest, LoadsBuildsWorldsAndPlanners) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Specs, ShippedSpecTest,
-    testing::Values("default", "arena_eval_teb", "arena_eval_mpc",
-                    "arena_eval_dwa", "arena_eval_drl", "arena_eval_rlca",
-                    "arena_eval_cadrl", "arena_aio_protocol", "arena_eval_aio",
-                    "arena_eval_aio_fast", "arena_eval_aio_learned",
-                    "arena_eval_aio_unfiltered", "arena_eval_aio_recovery", "soak",
-                    "stress", "stress_give_way"));
+const std::vector<std::string>& ExperimentSpecs() {
+  static const auto* names = new std::vector<std::string>{
+      "default", "arena_eval_teb", "arena_eval_mpc", "arena_eval_dwa", "arena_eval_drl",
+      "arena_eval_rlca", "arena_eval_cadrl", "arena_aio_protocol", "arena_eval_aio",
+      "arena_eval_aio_fast", "arena_eval_aio_learned", "arena_eval_aio_unfiltered",
+      "arena_eval_aio_recovery", "soak", "stress", "stress_give_way"};
+  return *names;
+}
+
+const std::vector<std::string>& TrainSpecs() {
+  static const auto* names = new std::vector<std::string>{
+      "train_drl", "train_drl_finetune", "train_drl_protocol", "train_drl_protocol_finetune",
+      "train_rlca", "train_cadrl", "train_aio", "train_aio_safe", "train_aio_wide_safe",
+      "train_aio_paper", "train_drl_crowd", "train_rlca_crowd", "train_aio_drl_crowd",
+      "train_aio_stress", "train_aio_stress_rule", "train_aio_stress_goal4"};
+  return *names;
+}
+
+// Every file in experiments/specs is one of the lists, so a new spec is
+// checked once it ships.
+TEST(ShippedSpecsTest, EverySpecFileIsChecked) {
+  std::vector<std::string> listed = ExperimentSpecs();
+  listed.insert(listed.end(), TrainSpecs().begin(), TrainSpecs().end());
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator("experiments/specs")) {
+    if (e.path().extension() != ".textproto") continue;
+    ++files;
+    const std::string name = e.path().stem().string();
+    EXPECT_NE(std::find(listed.begin(), listed.end(), name), listed.end())
+        << "experiments/specs/" << name << ".textproto is not in shipped_specs_test's lists";
+  }
+  EXPECT_GT(files, 20);
+}
+
+INSTANTIATE_TEST_SUITE_P(Specs, ShippedSpecTest, testing::ValuesIn(ExperimentSpecs()));
 
 // The README's switch table is run by arena_eval_aio_learned; its rows were
 // measured from arena_eval_aio_recovery. Both specs must give the same
@@ -118,12 +147,7 @@ TEST_P(ShippedTrainSpecTest, LoadsAndStartsAnEpisode) {
   EXPECT_TRUE(reset.ok()) << path << ": " << reset;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    TrainSpecs, ShippedTrainSpecTest,
-    testing::Values("train_drl", "train_drl_finetune", "train_drl_protocol",
-                    "train_drl_protocol_finetune", "train_rlca", "train_cadrl",
-                    "train_aio", "train_aio_safe", "train_aio_wide_safe", "train_aio_paper",
-                    "train_drl_crowd"));
+INSTANTIATE_TEST_SUITE_P(TrainSpecs, ShippedTrainSpecTest, testing::ValuesIn(TrainSpecs()));
 
 // Every shipped sweep resolves: its base loads, every axis path and value
 // applies, and every point's spec passes the runner's checks.
