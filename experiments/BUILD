@@ -144,6 +144,7 @@ cc_test(
     deps = [
         ":sweep_runner",
         "//core:file_io",
+        "//proto:planner_references",
         "//proto:text_spec",
         "//third_party:absl",
         "//third_party:gtest_main",

@@ -14,6 +14,7 @@
 #include "core/file_io.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
+#include "proto/planner_references.h"
 #include "proto/text_spec.h"
 
 namespace aio {
@@ -76,6 +77,28 @@ TEST(SweepTest, GridIsEveryCombinationFirstAxisSlowest) {
   EXPECT_DOUBLE_EQ(sweep->points[4].experiment.obstacles().social_force().time_scale(), 1.0);
   EXPECT_DOUBLE_EQ(sweep->points[4].experiment.planners(0).straight_line().heading_gain(), 2.0);
   EXPECT_EQ(sweep->points[4].values, (std::vector<std::string>{"1", "2"}));
+}
+
+// A switch candidate `same_as` a row follows the row a sweep changes: the
+// points keep the reference, resolved when the runner takes the point.
+TEST(SweepTest, AnAxisOverARowReachesTheCandidatesThatNameIt) {
+  auto sweep = ResolveSweep(Parse(R"pb(
+    name: "refs"
+    experiment {
+      worlds { name: "small" outdoor { width_m: 10 height_m: 10 } }
+      planners { name: "line" straight_line {} }
+      planners {
+        name: "sw"
+        aio { switch { fixed { use: "straight_line" } } candidates { same_as: "line" } }
+      }
+    }
+    axes { name: "gain" path: "planners[0].straight_line.heading_gain" values: [ "1", "3" ] }
+  )pb"), "refs");
+  ASSERT_TRUE(sweep.ok()) << sweep.status();
+  ASSERT_EQ(sweep->points.size(), 2u);
+  proto::ExperimentSpec point = sweep->points[1].experiment;
+  ASSERT_TRUE(ResolvePlannerReferences(&point, "refs").ok());
+  EXPECT_DOUBLE_EQ(point.planners(1).aio().candidates(0).straight_line().heading_gain(), 3.0);
 }
 
 TEST(SweepTest, ZipPairsValuesAndReplicatesChangeTheSeed) {
