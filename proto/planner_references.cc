@@ -10,10 +10,12 @@
 namespace aio {
 namespace {
 
+enum State { kOpen, kResolving, kDone };
+
 class Resolver {
  public:
   Resolver(proto::ExperimentSpec* spec, absl::string_view source, absl::string_view prefix)
-      : spec_(spec), source_(source), prefix_(prefix) {
+      : spec_(spec), source_(source), prefix_(prefix), state_(spec->planners_size(), kOpen) {
     for (int i = 0; i < spec->planners_size(); ++i) {
       const std::string& name = spec->planners(i).name();
       if (!name.empty()) rows_.try_emplace(name, i);  // the first of a name
@@ -28,17 +30,14 @@ class Resolver {
   }
 
  private:
-  enum class State { kOpen, kResolving, kDone };
-
   absl::Status ResolveRow(int row) {
-    State& state = state_[row];
-    if (state == State::kDone) return absl::OkStatus();
-    state = State::kResolving;
+    if (state_[row] == kDone) return absl::OkStatus();
+    state_[row] = kResolving;
     path_.push_back(spec_->planners(row).name());
     const absl::Status s =
         Resolve(absl::StrCat(prefix_, "planners[", row, "]"), spec_->mutable_planners(row));
     path_.pop_back();
-    state_[row] = State::kDone;
+    state_[row] = kDone;
     return s;
   }
 
@@ -72,7 +71,7 @@ class Resolver {
           at, ": no planner row has that name (named rows: ",
           names.empty() ? "none" : absl::StrJoin(names, ", "), ")"));
     }
-    if (state_[it->second] == State::kResolving) {
+    if (state_[it->second] == kResolving) {
       return absl::InvalidArgumentError(absl::StrCat(
           at, ": a cycle of same_as (", absl::StrJoin(path_, " -> "), " -> ", target, ")"));
     }
@@ -96,7 +95,7 @@ class Resolver {
   std::string source_;
   std::string prefix_;
   absl::flat_hash_map<std::string, int> rows_;
-  absl::flat_hash_map<int, State> state_;
+  std::vector<State> state_;  // per row
   std::vector<std::string> path_;  // the rows being resolved, for a cycle's message
 };
 
