@@ -204,5 +204,17 @@ TEST(TrainingMatchesEvaluation, SwitchOverTheCrowdDrlIsIdentical) {
       "learning/models/aio/teb_drl_crowd/switch_policy.pb");
 }
 
+// The stress switch (the 4x space-time lattice and MPC, cloned from the
+// goal4 rule), deployed as stress.textproto's aio_learned_stress row.
+TEST(TrainingMatchesEvaluation, StressSwitchOverTheLatticeIsIdentical) {
+  ExpectSameEpisode(
+      "name: \"aio_learned_stress\" aio { switch { learned { model_path: "
+      "\"learning/models/aio/stress_goal4/switch_policy.pb\" } } "
+      "candidates { lattice { max_expansions: 24000 unforeseen_turn_weight: 1.0 "
+      "nudge_after_s: 5.0 } } candidates { mpc {} } }",
+      5, "kind: SWITCH scan_beams: 90 include_velocity: true",
+      "learning/models/aio/stress_goal4/switch_policy.pb");
+}
+
 }  // namespace
 }  // namespace aio

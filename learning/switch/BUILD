@@ -24,6 +24,7 @@ cc_library(
         "//learning/models/aio:teb_drl_safe",
         "//learning/models/aio:teb_drl_crowd",
         "//learning/models/aio:wide_safe",
+        "//learning/models/aio:stress_goal4",
     ],
     alwayslink = True,
     deps = [

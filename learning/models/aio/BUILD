@@ -39,6 +39,14 @@ filegroup(
     srcs = ["teb_drl_crowd/switch_policy.pb"],
 )
 
+# The 4x space-time lattice + MPC for the stress scenes, cloned from the rule
+# switch aio_rule_nudge_x24k_goal4 (experiments/specs/train_aio_stress_goal4.textproto):
+# row `aio_learned_stress` of experiments/specs/stress.textproto.
+filegroup(
+    name = "stress_goal4",
+    srcs = ["stress_goal4/switch_policy.pb"],
+)
+
 exports_files(glob([
     "*/train_spec.textproto",
     "*/metrics.csv",
