@@ -108,6 +108,17 @@ cc_test(
     ],
 )
 
+cc_test(
+    name = "train_spec_base_test",
+    srcs = ["test/train_spec_base_test.cc"],
+    deps = [
+        ":train_spec_cc_proto",
+        "//core:file_io",
+        "//proto:text_spec",
+        "//third_party:gtest_main",
+    ],
+)
+
 # bazel run //learning:evaluate_planner -- --spec=FILE: local planners on the
 # worlds of a spec through the LocalPlanner interface (torch-free).
 cc_binary(

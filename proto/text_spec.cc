@@ -1,6 +1,8 @@
 #include "proto/text_spec.h"
 
+#include <algorithm>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -8,6 +10,7 @@
 #include "absl/strings/str_join.h"
 #include "core/file_io.h"
 #include "core/status_macros.h"
+#include "google/protobuf/descriptor.h"
 #include "google/protobuf/io/tokenizer.h"
 #include "google/protobuf/text_format.h"
 
@@ -36,7 +39,73 @@ class SpecErrorCollector : public google::protobuf::io::ErrorCollector {
   std::vector<std::string> errors_;
 };
 
+// The message's `base` field, when its type has one (a singular string).
+const google::protobuf::FieldDescriptor* BaseField(const google::protobuf::Message& m) {
+  const google::protobuf::FieldDescriptor* f =
+      m.GetDescriptor()->FindFieldByName("base");
+  if (f == nullptr || f->is_repeated() ||
+      f->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_STRING) {
+    return nullptr;
+  }
+  return f;
+}
+
+// Reads `path` into `out` and resolves its base chain; `chain` holds the
+// files that led here (for the cycle check and the error text).
+absl::Status ReadWithBase(const std::string& path, std::vector<std::string>* chain,
+                          google::protobuf::Message* out) {
+  ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
+  RETURN_IF_ERROR(ParseTextSpec(text, path, out));
+  const google::protobuf::FieldDescriptor* field = BaseField(*out);
+  const google::protobuf::Reflection* refl = out->GetReflection();
+  if (field == nullptr || !refl->HasField(*out, field)) return absl::OkStatus();
+  const std::string named = refl->GetString(*out, field);
+  const std::string base_path = ResolveInputPath(named);
+  chain->push_back(path);
+  if (std::find(chain->begin(), chain->end(), base_path) != chain->end()) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        path, ": base: \"", named, "\": a cycle: ", absl::StrJoin(*chain, " -> "),
+        " -> ", base_path));
+  }
+  std::unique_ptr<google::protobuf::Message> base(out->New());
+  const absl::Status read = ReadWithBase(base_path, chain, base.get());
+  if (!read.ok()) {
+    return absl::Status(read.code(), absl::StrCat(path, ": base: \"", named,
+                                                  "\": ", read.message()));
+  }
+  chain->pop_back();
+  refl->ClearField(out, field);
+  OverlayMessage(*out, base.get());
+  refl->Swap(out, base.get());
+  return absl::OkStatus();
+}
+
 }  // namespace
+
+void OverlayMessage(const google::protobuf::Message& over,
+                    google::protobuf::Message* under) {
+  const google::protobuf::Reflection* refl = over.GetReflection();
+  std::vector<const google::protobuf::FieldDescriptor*> fields;
+  refl->ListFields(over, &fields);
+  for (const google::protobuf::FieldDescriptor* f : fields) {
+    if (!f->is_repeated() &&
+        f->cpp_type() == google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE) {
+      OverlayMessage(refl->GetMessage(over, f), refl->MutableMessage(under, f));
+      continue;
+    }
+    // A value or a list: `over` with only this field, merged onto `under`
+    // with the field cleared (MergeFrom sets a value, appends a list).
+    std::unique_ptr<google::protobuf::Message> piece(over.New());
+    piece->CopyFrom(over);
+    std::vector<const google::protobuf::FieldDescriptor*> others;
+    refl->ListFields(*piece, &others);
+    for (const google::protobuf::FieldDescriptor* o : others) {
+      if (o != f) refl->ClearField(piece.get(), o);
+    }
+    refl->ClearField(under, f);
+    under->MergeFrom(*piece);
+  }
+}
 
 absl::Status ParseTextSpec(absl::string_view text, absl::string_view source_name,
                            google::protobuf::Message* out) {
@@ -56,8 +125,8 @@ absl::Status ParseTextSpec(absl::string_view text, absl::string_view source_name
 
 absl::Status ReadTextSpecFile(const std::string& path,
                               google::protobuf::Message* out) {
-  ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
-  return ParseTextSpec(text, path, out);
+  std::vector<std::string> chain;
+  return ReadWithBase(path, &chain, out);
 }
 
 std::string ToTextSpec(const google::protobuf::Message& message) {
