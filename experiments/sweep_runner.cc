@@ -131,8 +131,10 @@ absl::StatusOr<ResolvedSweep> ResolveSweep(const experiments::SweepSpec& input,
       *spec.mutable_train() = base;
       break;
     }
-    case experiments::SweepSpec::kExperiment:
     case experiments::SweepSpec::kTrain:
+      RETURN_IF_ERROR(ResolveTextSpecBase(absl::StrCat(source, ": train"), spec.mutable_train()));
+      break;
+    case experiments::SweepSpec::kExperiment:
       break;
     case experiments::SweepSpec::BASE_NOT_SET:
       return absl::InvalidArgumentError(absl::StrCat(

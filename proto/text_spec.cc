@@ -50,27 +50,35 @@ const google::protobuf::FieldDescriptor* BaseField(const google::protobuf::Messa
   return f;
 }
 
+absl::Status ResolveBase(const std::string& source, std::vector<std::string>* chain,
+                         google::protobuf::Message* out);
+
 // Reads `path` into `out` and resolves its base chain; `chain` holds the
 // files that led here (for the cycle check and the error text).
 absl::Status ReadWithBase(const std::string& path, std::vector<std::string>* chain,
                           google::protobuf::Message* out) {
   ASSIGN_OR_RETURN(const std::string text, ReadFileToString(path));
   RETURN_IF_ERROR(ParseTextSpec(text, path, out));
+  return ResolveBase(path, chain, out);
+}
+
+absl::Status ResolveBase(const std::string& source, std::vector<std::string>* chain,
+                         google::protobuf::Message* out) {
   const google::protobuf::FieldDescriptor* field = BaseField(*out);
   const google::protobuf::Reflection* refl = out->GetReflection();
   if (field == nullptr || !refl->HasField(*out, field)) return absl::OkStatus();
   const std::string named = refl->GetString(*out, field);
   const std::string base_path = ResolveInputPath(named);
-  chain->push_back(path);
+  chain->push_back(source);
   if (std::find(chain->begin(), chain->end(), base_path) != chain->end()) {
     return absl::InvalidArgumentError(absl::StrCat(
-        path, ": base: \"", named, "\": a cycle: ", absl::StrJoin(*chain, " -> "),
+        source, ": base: \"", named, "\": a cycle: ", absl::StrJoin(*chain, " -> "),
         " -> ", base_path));
   }
   std::unique_ptr<google::protobuf::Message> base(out->New());
   const absl::Status read = ReadWithBase(base_path, chain, base.get());
   if (!read.ok()) {
-    return absl::Status(read.code(), absl::StrCat(path, ": base: \"", named,
+    return absl::Status(read.code(), absl::StrCat(source, ": base: \"", named,
                                                   "\": ", read.message()));
   }
   chain->pop_back();
@@ -81,6 +89,12 @@ absl::Status ReadWithBase(const std::string& path, std::vector<std::string>* cha
 }
 
 }  // namespace
+
+absl::Status ResolveTextSpecBase(const std::string& source,
+                                 google::protobuf::Message* message) {
+  std::vector<std::string> chain;
+  return ResolveBase(source, &chain, message);
+}
 
 void OverlayMessage(const google::protobuf::Message& over,
                     google::protobuf::Message* under) {

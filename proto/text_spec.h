@@ -27,6 +27,11 @@ absl::Status ParseTextSpec(absl::string_view text, absl::string_view source_name
 absl::Status ReadTextSpecFile(const std::string& path,
                               google::protobuf::Message* out);
 
+// The same for a message already parsed (a training spec inline in a
+// sweep): resolves its `base`, if it has one; `source` names it in errors.
+absl::Status ResolveTextSpecBase(const std::string& source,
+                                 google::protobuf::Message* message);
+
 // Lays every field set in `over` onto `under` as ReadTextSpecFile lays a
 // file over its base (values and lists replace, messages merge by field).
 void OverlayMessage(const google::protobuf::Message& over,

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "core/file_io.h"
@@ -99,6 +100,34 @@ TEST(SweepTest, AnAxisOverARowReachesTheCandidatesThatNameIt) {
   proto::ExperimentSpec point = sweep->points[1].experiment;
   ASSERT_TRUE(ResolvePlannerReferences(&point, "refs").ok());
   EXPECT_DOUBLE_EQ(point.planners(1).aio().candidates(0).straight_line().heading_gain(), 3.0);
+}
+
+// A training spec inline in a sweep may name a `base` as a file does:
+// its fields are laid over that file's before the axes apply.
+TEST(SweepTest, AnInlineTrainingSpecResolvesItsBase) {
+  const std::string base = Tmp("base_train.textproto");
+  ASSERT_TRUE(WriteFileAtomic(base, "seed: 5 num_envs: 2 ppo { epochs: 2 learning_rate: 1e-4 }").ok());
+  auto sweep = ResolveSweep(Parse(absl::StrCat(R"pb(
+    name: "based"
+    train { base: ")pb", base, R"pb(" num_envs: 3 ppo { epochs: 4 } }
+    axes { path: "ppo.learning_rate" values: [ "1e-3" ] }
+  )pb")), "based");
+  ASSERT_TRUE(sweep.ok()) << sweep.status();
+  ASSERT_EQ(sweep->points.size(), 1u);
+  const learning::TrainSpec& t = sweep->points[0].train;
+  EXPECT_FALSE(t.has_base());
+  EXPECT_EQ(t.seed(), 5u);
+  EXPECT_EQ(t.num_envs(), 3);
+  EXPECT_EQ(t.ppo().epochs(), 4);
+  EXPECT_DOUBLE_EQ(t.ppo().learning_rate(), 1e-3);
+
+  auto missing = ResolveSweep(Parse(R"pb(
+    name: "nobase" train { base: "/no/such/train.textproto" }
+    axes { path: "seed" values: [ "1" ] }
+  )pb"), "nobase.textproto");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_THAT(std::string(missing.status().message()),
+              HasSubstr("nobase.textproto: train: base: \"/no/such/train.textproto\""));
 }
 
 TEST(SweepTest, ZipPairsValuesAndReplicatesChangeTheSeed) {
