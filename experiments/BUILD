@@ -163,7 +163,10 @@ filegroup(
 filegroup(
     name = "specs",
     srcs = glob(["specs/*.textproto"]),
-    visibility = ["//tests:__subpackages__"],
+    visibility = [
+        "//planning/benchmark:__pkg__",
+        "//tests:__subpackages__",
+    ],
 )
 
 # Sweeps: bazel run //experiments:sweep -- --sweep=FILE --out=DIR

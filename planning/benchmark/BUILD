@@ -7,8 +7,15 @@ cc_binary(
     # The TEB/MPC closed-loop driver lives in the testonly test_support.
     testonly = True,
     srcs = ["planner_benchmark.cc"],
-    data = ["//data:arena_eval"],
+    data = [
+        "//data:arena_eval",
+        "//experiments:specs",
+    ],
     deps = [
+        "//core:status_macros",
+        "//proto:experiment_spec_cc_proto",
+        "//proto:text_spec",
+        "//third_party:absl",
         "//formats:arena_scenario",
         "//formats:ros_map",
         "//core:file_io",

@@ -19,8 +19,10 @@
 #include <optional>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "benchmark/benchmark.h"
 #include "core/file_io.h"
+#include "core/status_macros.h"
 #include "perception/costmap.h"
 #include "perception/dynamic_scan.h"
 #include "perception/static_scan_renderer.h"
@@ -29,9 +31,10 @@
 #include "planning/global/global_planner.h"
 #include "planning/global/grid_search_planner.h"
 #include "planning/global/subgoal_sampler.h"
-#include "planning/local/lattice/lattice_config.pb.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/local/test_support/planner_benchmark_loop.h"
+#include "proto/experiment_spec.pb.h"
+#include "proto/text_spec.h"
 
 namespace aio {
 namespace {
@@ -247,15 +250,24 @@ proto::LocalPlannerConfig TebWithoutGuard() {
   return c;
 }
 
-// The space-time lattice as the stress suite's lattice_nudge_x24k runs it
-// (24,000 states a call; target: within the 100 ms control period).
-proto::LocalPlannerConfig LatticeX24k() {
-  proto::LocalPlannerConfig c;
-  planning::LatticeConfig* l = c.mutable_lattice();
-  l->set_max_expansions(24000);
-  l->set_unforeseen_turn_weight(1.0);
-  l->set_nudge_after_s(5.0);
-  return c;
+// A planner row of a shipped spec, read when the benchmark runs (not at
+// registration, before main).
+absl::StatusOr<proto::LocalPlannerConfig> SpecRow(const std::string& spec_path,
+                                                  const std::string& name) {
+  proto::ExperimentSpec spec;
+  RETURN_IF_ERROR(ReadTextSpecFile(ResolveInputPath(spec_path), &spec));
+  for (const proto::LocalPlannerConfig& row : spec.planners()) {
+    if (row.name() == name) return row;
+  }
+  return absl::NotFoundError(absl::StrCat(spec_path, ": no planner row named ", name));
+}
+
+// The space-time lattice as the stress suite's lattice_nudge_x24k row runs
+// it (24,000 states a call; target: within the 100 ms control period).
+void BM_LatticeX24k(benchmark::State& state) {
+  BM_ModelBasedClosedLoop(
+      state, OrDie(SpecRow("experiments/specs/stress.textproto", "lattice_nudge_x24k"),
+                   "lattice_nudge_x24k"));
 }
 
 BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, teb, TebDefaults())
@@ -265,7 +277,8 @@ BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, teb_without_guard, TebWithoutGuard())
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, mpc, MpcDefaults())
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ModelBasedClosedLoop, lattice_x24k, LatticeX24k())
+BENCHMARK(BM_LatticeX24k)
+    ->Name("BM_ModelBasedClosedLoop/lattice_x24k")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
