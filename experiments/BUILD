@@ -367,6 +367,7 @@ cc_binary(
         "//episode:episode_loop",
         "//perception:costmap",
         "//planning/local/common:people_prediction",
+        "//planning/local/common:social_rollout",
         "//proto:experiment_spec_cc_proto",
         "//proto:spec_conversions",
         "//proto:text_spec",
@@ -383,6 +384,8 @@ sh_test(
     data = [
         ":prediction_error",
         "specs/arena_eval_aio_fast.textproto",
+        "specs/stress.textproto",
         "//data:arena_eval",
+        "//data:stress",
     ],
 )

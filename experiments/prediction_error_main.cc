@@ -17,6 +17,10 @@
 // their turning points ahead) and the others; and, a baseline of the field,
 //   constant_turn      turning at the rate their acceleration shows (at most
 //                      1.5 rad/s, for --turn_s), at constant speed
+//   social             everyone walked on together by a social-force model,
+//                      each keeping to their velocity now, pushed apart by
+//                      each other and the walls (planning/local/common/
+//                      social_rollout.h, the spec's social_force constants)
 // People standing (slower than PeoplePrediction::kWalkingMps) when the
 // prediction is made are left out: their start delay says nothing of how
 // well a walk is predicted. Prints a table; --out writes its rows as CSV.
@@ -44,6 +48,7 @@
 #include "experiments/experiment_runner.h"
 #include "perception/costmap.h"
 #include "planning/local/common/people_prediction.h"
+#include "planning/local/common/social_rollout.h"
 #include "proto/experiment_spec.pb.h"
 #include "proto/spec_conversions.h"
 #include "proto/text_spec.h"
@@ -78,10 +83,13 @@ constexpr int kNumPredictors = static_cast<int>(std::size(kPredictors));
 // constant turn rate.
 constexpr int kLattice = 3;
 constexpr int kLatticeForeseen = kNumPredictors, kLatticeUnforeseen = kNumPredictors + 1,
-              kConstantTurn = kNumPredictors + 2, kRows = kNumPredictors + 3;
+              kConstantTurn = kNumPredictors + 2, kSocial = kNumPredictors + 3,
+              kSocialWish = kNumPredictors + 4, kRows = kNumPredictors + 5;
 const char* RowName(int row) {
   if (row < kNumPredictors) return kPredictors[row].name;
   if (row == kLatticeForeseen) return "lattice_foreseen";
+  if (row == kSocial) return "social";
+  if (row == kSocialWish) return "social_wish";
   return row == kLatticeUnforeseen ? "lattice_unforeseen" : "constant_turn";
 }
 
@@ -143,6 +151,19 @@ absl::Status Run() {
   const int sample_every =
       std::max(1, static_cast<int>(std::lround(absl::GetFlag(FLAGS_sample_every_s) / period)));
   const int max_steps = static_cast<int>(absl::GetFlag(FLAGS_max_time_s) / period);
+  const proto::SocialForceSpec& sf = spec.obstacles().social_force();
+  SocialRolloutParams social;
+  social.relaxation_s = sf.relaxation_time_s();
+  social.social_factor = sf.force_factor_social();
+  social.social_strength = sf.social_strength();
+  social.social_range_m = sf.social_range_m();
+  social.wall_factor = sf.force_factor_obstacle();
+  social.wall_sigma_m = sf.obstacle_sigma_m();
+  social.stand_mps = PeoplePrediction::kWalkingMps;
+  social.step_s = period;
+  social.observed_period_s = period;
+  const int social_steps = static_cast<int>(
+      std::lround(*std::max_element(horizons.begin(), horizons.end()) / period));
   Errors errors;
   std::vector<std::string> order;
   auto slot = [&](const std::string& world) -> std::vector<std::vector<std::vector<double>>>& {
@@ -188,6 +209,13 @@ absl::Status Run() {
           }
           pending.erase(due);
         }
+        std::vector<std::vector<Vec2>> rolled, wished;
+        if (k % sample_every == 0) {
+          rolled = SocialRollout(people, &costmap, social, social_steps);
+          SocialRolloutParams inferred = social;
+          inferred.infer_wish = true;
+          wished = SocialRollout(people, &costmap, inferred, social_steps);
+        }
         for (size_t i = 0; k % sample_every == 0 && i < people.size(); ++i) {
           if (people[i].velocity.norm() < PeoplePrediction::kWalkingMps) continue;
           const int person = static_cast<int>(i);
@@ -206,6 +234,10 @@ absl::Status Run() {
             }
             at.push_back({kConstantTurn, horizon, person,
                           ConstantTurn(people[i], horizons[h], absl::GetFlag(FLAGS_turn_s))});
+            const int step = std::clamp(static_cast<int>(std::lround(horizons[h] / period)) - 1,
+                                        0, social_steps - 1);
+            at.push_back({kSocial, horizon, person, rolled[step][i]});
+            at.push_back({kSocialWish, horizon, person, wished[step][i]});
           }
         }
         loop->Act(Twist{0.0, 0.0});

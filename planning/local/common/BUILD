@@ -14,6 +14,20 @@ cc_library(
 )
 
 cc_library(
+    name = "social_rollout",
+    srcs = ["social_rollout.cc"],
+    hdrs = ["social_rollout.h"],
+    visibility = [
+        "//planning/local:__subpackages__",
+        "//experiments:__pkg__",  # prediction_error
+    ],
+    deps = [
+        "//core:geometry",
+        "//perception:costmap",
+    ],
+)
+
+cc_library(
     name = "path_window",
     srcs = ["path_window.cc"],
     hdrs = ["path_window.h"],
@@ -120,6 +134,15 @@ cc_test(
     deps = [
         ":people_prediction",
         "//perception:costmap",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "social_rollout_test",
+    srcs = ["test/social_rollout_test.cc"],
+    deps = [
+        ":social_rollout",
         "//third_party:gtest_main",
     ],
 )

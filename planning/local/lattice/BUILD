@@ -22,6 +22,7 @@ cc_library(
         "//planning/local:local_planner_registry",
         "//planning/local/common:path_window",
         "//planning/local/common:people_prediction",
+        "//planning/local/common:social_rollout",
         "//planning/local/common:traffic_map",
         "//planning/switch:world_lookahead",
         "//proto:local_planner_config_cc_proto",

@@ -11,6 +11,7 @@
 
 #include "absl/container/flat_hash_map.h"
 #include "planning/local/common/path_window.h"
+#include "planning/local/common/social_rollout.h"
 #include "planning/local/config_check.h"
 #include "planning/local/local_planner_registry.h"
 #include "planning/switch/world_lookahead.h"
@@ -47,6 +48,7 @@ double Approach(double value, double target, double max_step) {
 absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
     const proto::LocalPlannerConfig& config, const RobotModel& robot) {
   const planning::LatticeConfig& c = config.lattice();
+  const planning::SocialPrediction& sp = c.social_prediction();
   constexpr absl::string_view kName = "lattice";
   const absl::Status checks[] = {
       CheckConfigField(kName, c.step_s() > 0.0, "step_s", c.step_s(), "> 0"),
@@ -108,6 +110,22 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.traffic_memory_s() > 0.0, "traffic_memory_s",
                        c.traffic_memory_s(), "> 0"),
+      CheckConfigField(kName, sp.relaxation_s() > 0.0, "social_prediction.relaxation_s",
+                       sp.relaxation_s(), "> 0"),
+      CheckConfigField(kName, sp.social_factor() >= 0.0, "social_prediction.social_factor",
+                       sp.social_factor(), ">= 0"),
+      CheckConfigField(kName, sp.social_strength() >= 0.0, "social_prediction.social_strength",
+                       sp.social_strength(), ">= 0"),
+      CheckConfigField(kName, sp.social_range_m() > 0.0, "social_prediction.social_range_m",
+                       sp.social_range_m(), "> 0"),
+      CheckConfigField(kName, sp.wall_factor() >= 0.0, "social_prediction.wall_factor",
+                       sp.wall_factor(), ">= 0"),
+      CheckConfigField(kName, sp.wall_sigma_m() > 0.0, "social_prediction.wall_sigma_m",
+                       sp.wall_sigma_m(), "> 0"),
+      CheckConfigField(kName, sp.max_wish_mps() > 0.0, "social_prediction.max_wish_mps",
+                       sp.max_wish_mps(), "> 0"),
+      CheckConfigField(kName, sp.observed_period_s() > 0.0, "social_prediction.observed_period_s",
+                       sp.observed_period_s(), "> 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
@@ -546,6 +564,27 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
                           : std::string(f.status().message()).c_str());
     }
   }
+  // social_prediction: everyone walked on together, for those not foreseen.
+  std::vector<std::vector<Vec2>> social;
+  const double social_step = config_.step_s() / substeps;
+  if (config_.has_social_prediction() && !future) {
+    const planning::SocialPrediction& sp = config_.social_prediction();
+    SocialRolloutParams params;
+    params.relaxation_s = sp.relaxation_s();
+    params.social_factor = sp.social_factor();
+    params.social_strength = sp.social_strength();
+    params.social_range_m = sp.social_range_m();
+    params.wall_factor = sp.wall_factor();
+    params.wall_sigma_m = sp.wall_sigma_m();
+    params.stand_mps = PeoplePrediction::kWalkingMps;
+    params.step_s = social_step;
+    params.infer_wish = sp.infer_wish();
+    params.max_wish_mps = sp.max_wish_mps();
+    params.observed_period_s = sp.observed_period_s();
+    social = SocialRollout(
+        all, &costmap, params,
+        static_cast<int>(std::lround(config_.prediction_s() / social_step)));
+  }
   for (int q : kept) {
     bool foreseen = false;
     if (future) {
@@ -556,6 +595,14 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
       foreseen = true;
     } else {
       tracks.push_back(prediction_.Predict(all, q, &foreseen));
+      if (!foreseen && !social.empty() &&
+          all[q].velocity.norm() >= PeoplePrediction::kWalkingMps) {
+        PeoplePrediction::Track& track = tracks.back();
+        track.assign(1, {0.0, all[q].position});
+        for (size_t k = 0; k < social.size(); ++k) {
+          track.push_back({(k + 1) * social_step, social[k][q]});
+        }
+      }
     }
     const double speed = all[q].velocity.norm();
     // Standing for the robot: taken to stand on (not to walk as before).
