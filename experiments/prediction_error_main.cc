@@ -20,7 +20,9 @@
 //   social             everyone walked on together by a social-force model,
 //                      each keeping to their velocity now, pushed apart by
 //                      each other and the walls (planning/local/common/
-//                      social_rollout.h, the spec's social_force constants)
+//                      social_rollout.h, the spec's social_force constants,
+//                      or --model_scale times them); social_wish: each
+//                      wishing the velocity told from how they move
 // People standing (slower than PeoplePrediction::kWalkingMps) when the
 // prediction is made are left out: their start delay says nothing of how
 // well a walk is predicted. Prints a table; --out writes its rows as CSV.
@@ -64,6 +66,9 @@ ABSL_FLAG(double, max_time_s, 120.0, "seconds of each episode watched");
 ABSL_FLAG(double, hold_s, 6.0, "PeoplePrediction hold_s (lattice prediction_s)");
 ABSL_FLAG(std::string, out, "", "CSV of the table's rows (optional)");
 ABSL_FLAG(double, turn_s, 0.5, "constant_turn: seconds of turning");
+ABSL_FLAG(double, model_scale, 1.0,
+          "social, social_wish: the model's constants (people's push, its range, "
+          "relaxation time, walls' push) this times the spec's: a model that is off");
 
 namespace aio {
 namespace {
@@ -153,11 +158,15 @@ absl::Status Run() {
   const int max_steps = static_cast<int>(absl::GetFlag(FLAGS_max_time_s) / period);
   const proto::SocialForceSpec& sf = spec.obstacles().social_force();
   SocialRolloutParams social;
-  social.relaxation_s = sf.relaxation_time_s();
-  social.social_factor = sf.force_factor_social();
+  const double scale = absl::GetFlag(FLAGS_model_scale);
+  if (!(scale > 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat("--model_scale: ", scale, ": must be > 0"));
+  }
+  social.relaxation_s = scale * sf.relaxation_time_s();
+  social.social_factor = scale * sf.force_factor_social();
   social.social_strength = sf.social_strength();
-  social.social_range_m = sf.social_range_m();
-  social.wall_factor = sf.force_factor_obstacle();
+  social.social_range_m = scale * sf.social_range_m();
+  social.wall_factor = scale * sf.force_factor_obstacle();
   social.wall_sigma_m = sf.obstacle_sigma_m();
   social.stand_mps = PeoplePrediction::kWalkingMps;
   social.step_s = period;
