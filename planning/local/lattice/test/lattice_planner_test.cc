@@ -5,7 +5,8 @@
 // ends short of the goal (a refuge to give way in), out of budget keeps to
 // states that stay clear (fallback_survive_s), plans round the people's
 // true future when told it (foresee_people), keeps off the line people
-// walked (traffic_weight), and is deterministic.
+// walked (traffic_weight), predicts people from a social-force rollout
+// (social_prediction), and is deterministic.
 
 #include "planning/local/lattice/lattice_planner.h"
 
@@ -399,6 +400,25 @@ TEST(LatticePlannerTest, ForeseeingPeopleDrivesOnWhereTheyWillHaveGone) {
                std::abs(r->command.w) < 1e-6);
 }
 
+// With the people's walks from the social-force rollout (someone alone
+// walks on as they walk there), the closed loop still lets a person
+// crossing the way pass and steps aside for one from behind.
+TEST(LatticePlannerTest, WithTheSocialPredictionLetsPeoplePassAndStepsAside) {
+  planning::LatticeConfig config;
+  config.mutable_social_prediction();
+  std::unique_ptr<LocalPlanner> lattice = MakeLattice(config);
+  absl::StatusOr<test_support::OvertakingRun> run =
+      test_support::CrossedByPedestrian(lattice.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_GT(run->min_clearance_m, 0.15);
+  EXPECT_LT(run->goal_distance_m, 0.3);
+  lattice = MakeLattice(config);
+  run = test_support::OvertakenByPedestrian(lattice.get());
+  ASSERT_TRUE(run.ok()) << run.status();
+  EXPECT_GT(run->min_clearance_m, 0.06);
+  EXPECT_LT(run->goal_distance_m, 0.3);
+}
+
 TEST(LatticePlannerTest, SameInputSameCommandAndCopiesAgree) {
   absl::StatusOr<PlannerScene> scene =
       RoomWithAPerson(100, 60, {1.0, 3.0, 0.0}, {9.0, 3.0, 0.0}, Vec2(4.0, 1.0), Vec2(0.0, 0.6));
@@ -422,6 +442,14 @@ TEST(LatticePlannerTest, BadFieldIsNamed) {
   absl::StatusOr<std::unique_ptr<LocalPlanner>> planner = CreateLocalPlanner(config, RobotModel());
   ASSERT_FALSE(planner.ok());
   EXPECT_NE(planner.status().message().find("lattice.step_s = 0"), std::string::npos)
+      << planner.status();
+  planning::LatticeConfig social;
+  social.mutable_social_prediction()->set_relaxation_s(0.0);
+  *config.mutable_lattice() = social;
+  planner = CreateLocalPlanner(config, RobotModel());
+  ASSERT_FALSE(planner.ok());
+  EXPECT_NE(planner.status().message().find("lattice.social_prediction.relaxation_s = 0"),
+            std::string::npos)
       << planner.status();
 }
 
