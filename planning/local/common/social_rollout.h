@@ -1,17 +1,19 @@
 #pragma once
 // SocialRollout: where the people in view will be, walked on together by a
-// social-force model (Helbing & Molnar), each keeping to the velocity they
-// have now (their wish: relaxation towards it), pushed apart from each
-// other and from the walls. What a velocity held alone misses in a crowd:
-// people who are about to meet step round each other.
+// social-force model (Helbing & Molnar), each relaxing towards the velocity
+// they wish, pushed apart from each other and from the walls. What a
+// velocity held alone misses in a crowd: people who are about to meet step
+// round each other, and people being pushed aside now walk back to their
+// way once past.
 //
-// Each step of h seconds, for person i with wish u_i (their velocity now):
+// Each step of h seconds, for person i with wish u_i (TellWishes: their
+// velocity now, or told from how they move):
 //   dv_i/dt = (u_i - v_i) / relaxation_s
 //           + wall_factor exp(-(d_wall - r_i) / wall_sigma_m) grad d_wall
 //           + social_factor sum_j A exp((r_i + r_j - d_ij) / B) n_ji
-// |v_i| held to at most their speed now (they do not speed up), and no step
-// into a wall (within r_i of it). People standing (slower than
-// stand_mps) stay where they are but push the others.
+// |v_i| held to at most |u_i|, and no step into a wall (within r_i of it).
+// People standing (slower than stand_mps) stay where they are but push the
+// others.
 
 #include <vector>
 
