@@ -368,6 +368,7 @@ cc_binary(
         "//perception:costmap",
         "//planning/local/common:people_prediction",
         "//planning/local/common:social_rollout",
+        "//planning/local/common:social_prediction_cc_proto",
         "//proto:experiment_spec_cc_proto",
         "//proto:spec_conversions",
         "//proto:text_spec",

@@ -157,20 +157,23 @@ absl::Status Run() {
       std::max(1, static_cast<int>(std::lround(absl::GetFlag(FLAGS_sample_every_s) / period)));
   const int max_steps = static_cast<int>(absl::GetFlag(FLAGS_max_time_s) / period);
   const proto::SocialForceSpec& sf = spec.obstacles().social_force();
-  SocialRolloutParams social;
   const double scale = absl::GetFlag(FLAGS_model_scale);
   if (!(scale > 0.0)) {
     return absl::InvalidArgumentError(absl::StrCat("--model_scale: ", scale, ": must be > 0"));
   }
-  social.relaxation_s = scale * sf.relaxation_time_s();
-  social.social_factor = scale * sf.force_factor_social();
-  social.social_strength = sf.social_strength();
-  social.social_range_m = scale * sf.social_range_m();
-  social.wall_factor = scale * sf.force_factor_obstacle();
-  social.wall_sigma_m = sf.obstacle_sigma_m();
-  social.stand_mps = PeoplePrediction::kWalkingMps;
-  social.step_s = period;
-  social.observed_period_s = period;
+  // The social rows' model: the spec's own constants (or scaled), the wish
+  // = the velocity now (`social`) or told (`social_wish`).
+  planning::SocialPrediction social;
+  social.set_relaxation_s(scale * sf.relaxation_time_s());
+  social.set_social_factor(scale * sf.force_factor_social());
+  social.set_social_strength(sf.social_strength());
+  social.set_social_range_m(scale * sf.social_range_m());
+  social.set_wall_factor(scale * sf.force_factor_obstacle());
+  social.set_wall_sigma_m(sf.obstacle_sigma_m());
+  social.set_observed_period_s(period);
+  social.set_infer_wish(false);
+  planning::SocialPrediction inferred = social;
+  inferred.set_infer_wish(true);
   const int social_steps = static_cast<int>(
       std::lround(*std::max_element(horizons.begin(), horizons.end()) / period));
   Errors errors;
@@ -220,10 +223,8 @@ absl::Status Run() {
         }
         std::vector<std::vector<Vec2>> rolled, wished;
         if (k % sample_every == 0) {
-          rolled = SocialRollout(people, &costmap, social, social_steps);
-          SocialRolloutParams inferred = social;
-          inferred.infer_wish = true;
-          wished = SocialRollout(people, &costmap, inferred, social_steps);
+          rolled = SocialRollout(people, &costmap, social, period, social_steps);
+          wished = SocialRollout(people, &costmap, inferred, period, social_steps);
         }
         for (size_t i = 0; k % sample_every == 0 && i < people.size(); ++i) {
           if (people[i].velocity.norm() < PeoplePrediction::kWalkingMps) continue;

@@ -13,6 +13,18 @@ cc_library(
     ],
 )
 
+proto_library(
+    name = "social_prediction_proto",
+    srcs = ["social_prediction.proto"],
+    visibility = ["//visibility:public"],
+)
+
+cc_proto_library(
+    name = "social_prediction_cc_proto",
+    visibility = ["//visibility:public"],
+    deps = [":social_prediction_proto"],
+)
+
 cc_library(
     name = "social_rollout",
     srcs = ["social_rollout.cc"],
@@ -22,6 +34,8 @@ cc_library(
         "//experiments:__pkg__",  # prediction_error
     ],
     deps = [
+        ":people_prediction",
+        ":social_prediction_cc_proto",
         "//core:geometry",
         "//perception:costmap",
     ],
@@ -142,6 +156,7 @@ cc_test(
     name = "social_rollout_test",
     srcs = ["test/social_rollout_test.cc"],
     deps = [
+        ":social_prediction_cc_proto",
         ":social_rollout",
         "//third_party:gtest_main",
     ],

@@ -3,17 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/local/common/people_prediction.h"
+
 namespace aio {
 namespace {
 
-bool Walking(const DynamicObstacle& p, const SocialRolloutParams& params) {
-  return p.velocity.norm() >= params.stand_mps;
+bool Walking(const DynamicObstacle& p) {
+  return p.velocity.norm() >= PeoplePrediction::kWalkingMps;
 }
 
 // The others' and the walls' push on person i, everyone at `x`.
 Vec2 Push(size_t i, const std::vector<DynamicObstacle>& people, const std::vector<Vec2>& x,
-          const Costmap* map, const SocialRolloutParams& params) {
-  const double a = params.social_strength, b = params.social_range_m;
+          const Costmap* map, const planning::SocialPrediction& params) {
+  const double a = params.social_strength(), b = params.social_range_m();
   const double reach = b * std::log(1000.0);  // terms below 1e-3 A left out
   constexpr double kGradStep = 0.05;          // m, the wall distance's slope
   Vec2 f = Vec2::Zero();
@@ -24,18 +26,18 @@ Vec2 Push(size_t i, const std::vector<DynamicObstacle>& people, const std::vecto
     const double dist2 = d.squaredNorm();
     if (dist2 > (rs + reach) * (rs + reach) || dist2 < 1e-18) continue;
     const double dist = std::sqrt(dist2);
-    f += params.social_factor * a * std::exp((rs - dist) / b) / dist * d;
+    f += params.social_factor() * a * std::exp((rs - dist) / b) / dist * d;
   }
-  if (map != nullptr && params.wall_factor != 0.0) {
+  if (map != nullptr && params.wall_factor() != 0.0) {
     const double wall = map->DistanceAt(x[i].x(), x[i].y());
-    const double near = std::exp(-(wall - people[i].radius) / params.wall_sigma_m);
+    const double near = std::exp(-(wall - people[i].radius) / params.wall_sigma_m());
     if (near > 1e-3) {
       const Vec2 grad(map->DistanceAt(x[i].x() + kGradStep, x[i].y()) -
                           map->DistanceAt(x[i].x() - kGradStep, x[i].y()),
                       map->DistanceAt(x[i].x(), x[i].y() + kGradStep) -
                           map->DistanceAt(x[i].x(), x[i].y() - kGradStep));
       const double g = grad.norm();
-      if (g > 1e-9) f += params.wall_factor * near / g * grad;
+      if (g > 1e-9) f += params.wall_factor() * near / g * grad;
     }
   }
   return f;
@@ -44,26 +46,26 @@ Vec2 Push(size_t i, const std::vector<DynamicObstacle>& people, const std::vecto
 }  // namespace
 
 std::vector<Vec2> TellWishes(const std::vector<DynamicObstacle>& people, const Costmap* map,
-                             const SocialRolloutParams& params) {
+                             const planning::SocialPrediction& params) {
   const size_t n = people.size();
   std::vector<Vec2> wish(n);
   for (size_t i = 0; i < n; ++i) wish[i] = people[i].velocity;
-  if (!params.infer_wish) return wish;
+  if (!params.infer_wish()) return wish;
   // The model's last step, undone: it went from v - T a at x - T v (T the
   // period the acceleration is measured over) by (u - v_before) / tau +
   // pushes there, so u = v_before + tau (a - pushes).
-  const double period = params.observed_period_s;
+  const double period = params.observed_period_s();
   std::vector<Vec2> before(n);
   for (size_t i = 0; i < n; ++i) before[i] = people[i].position - period * people[i].velocity;
   for (size_t i = 0; i < n; ++i) {
-    if (!Walking(people[i], params)) continue;
+    if (!Walking(people[i])) continue;
     const Vec2 v_before = people[i].velocity - period * people[i].acceleration;
-    const Vec2 u = v_before + params.relaxation_s *
+    const Vec2 u = v_before + params.relaxation_s() *
                                   (people[i].acceleration - Push(i, people, before, map, params));
     const double speed = u.norm();
     if (speed < 1e-9) continue;
     // At least as fast as they walk now, at most max_wish_mps.
-    const double keep = std::max(people[i].velocity.norm(), std::min(speed, params.max_wish_mps));
+    const double keep = std::max(people[i].velocity.norm(), std::min(speed, params.max_wish_mps()));
     wish[i] = keep / speed * u;
   }
   return wish;
@@ -71,7 +73,8 @@ std::vector<Vec2> TellWishes(const std::vector<DynamicObstacle>& people, const C
 
 std::vector<std::vector<Vec2>> SocialRollout(const std::vector<DynamicObstacle>& people,
                                              const Costmap* map,
-                                             const SocialRolloutParams& params, int steps) {
+                                             const planning::SocialPrediction& params,
+                                             double step_s, int steps) {
   const size_t n = people.size();
   const std::vector<Vec2> wish = TellWishes(people, map, params);
   std::vector<Vec2> x(n), v(n), acc(n);
@@ -81,16 +84,16 @@ std::vector<std::vector<Vec2>> SocialRollout(const std::vector<DynamicObstacle>&
     v[i] = people[i].velocity;
     cap[i] = wish[i].norm();
   }
-  const double h = params.step_s;
+  const double h = step_s;
   std::vector<std::vector<Vec2>> out(steps, std::vector<Vec2>(n));
   for (int k = 0; k < steps; ++k) {
     for (size_t i = 0; i < n; ++i) {
-      acc[i] = Walking(people[i], params)
-                   ? Vec2((wish[i] - v[i]) / params.relaxation_s + Push(i, people, x, map, params))
+      acc[i] = Walking(people[i])
+                   ? Vec2((wish[i] - v[i]) / params.relaxation_s() + Push(i, people, x, map, params))
                    : Vec2::Zero();
     }
     for (size_t i = 0; i < n; ++i) {
-      if (Walking(people[i], params)) {
+      if (Walking(people[i])) {
         v[i] += h * acc[i];
         const double speed = v[i].norm();
         if (speed > cap[i]) v[i] *= cap[i] / speed;

@@ -3,6 +3,7 @@ package(default_visibility = ["//visibility:public"])
 proto_library(
     name = "lattice_config_proto",
     srcs = ["lattice_config.proto"],
+    deps = ["//planning/local/common:social_prediction_proto"],
 )
 
 cc_proto_library(

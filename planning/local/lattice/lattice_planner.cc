@@ -568,22 +568,8 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
   std::vector<std::vector<Vec2>> social;
   const double social_step = config_.step_s() / substeps;
   if (config_.has_social_prediction() && !future) {
-    const planning::SocialPrediction& sp = config_.social_prediction();
-    SocialRolloutParams params;
-    params.relaxation_s = sp.relaxation_s();
-    params.social_factor = sp.social_factor();
-    params.social_strength = sp.social_strength();
-    params.social_range_m = sp.social_range_m();
-    params.wall_factor = sp.wall_factor();
-    params.wall_sigma_m = sp.wall_sigma_m();
-    params.stand_mps = PeoplePrediction::kWalkingMps;
-    params.step_s = social_step;
-    params.infer_wish = sp.infer_wish();
-    params.max_wish_mps = sp.max_wish_mps();
-    params.observed_period_s = sp.observed_period_s();
-    social = SocialRollout(
-        all, &costmap, params,
-        static_cast<int>(std::lround(config_.prediction_s() / social_step)));
+    social = SocialRollout(all, &costmap, config_.social_prediction(), social_step,
+                           static_cast<int>(std::lround(config_.prediction_s() / social_step)));
   }
   for (int q : kept) {
     bool foreseen = false;
