@@ -8,6 +8,8 @@ cc_library(
     srcs = ["local_obstacles.cc"],
     hdrs = ["local_obstacles.h"],
     deps = [
+        ":social_prediction_cc_proto",
+        ":social_rollout",
         "//core:geometry",
         "//planning/local:local_planner",
     ],
@@ -38,6 +40,8 @@ cc_library(
         ":social_prediction_cc_proto",
         "//core:geometry",
         "//perception:costmap",
+        "//planning/local:config_check",
+        "//third_party:absl",
     ],
 )
 
@@ -52,6 +56,7 @@ proto_library(
     name = "evasion_config_proto",
     srcs = ["evasion_config.proto"],
     visibility = ["//visibility:public"],
+    deps = [":social_prediction_proto"],
 )
 
 cc_proto_library(
@@ -67,6 +72,7 @@ cc_library(
     deps = [
         ":evasion_config_cc_proto",
         ":local_obstacles",
+        ":social_rollout",
         "//core:geometry",
         "//core:robot_model",
         "//planning/local:config_check",

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "absl/strings/str_cat.h"
+#include "planning/local/common/social_rollout.h"
 #include "planning/local/config_check.h"
 
 namespace aio {
@@ -183,6 +184,9 @@ void SetPredictionOptions(const planning::EvasionConfig& config,
                           LocalObstacleSet::Options* options) {
   options->acceleration_horizon_s = config.prediction_acceleration_horizon_s();
   options->max_predicted_speed_mps = config.prediction_max_speed_mps();
+  options->social = config.has_social_prediction() ? &config.social_prediction() : nullptr;
+  options->social_horizon_s = config.horizon_s();
+  options->social_step_s = config.step_s();
 }
 
 absl::Status CheckEvasionConfig(absl::string_view planner,
@@ -212,7 +216,8 @@ absl::Status CheckEvasionConfig(absl::string_view planner,
                        "prediction_max_speed_mps",
                        c.prediction_max_speed_mps(), ">= 0"),
   };
-  return FirstError(checks);
+  if (absl::Status s = FirstError(checks); !s.ok()) return s;
+  return CheckSocialPrediction(section, c.social_prediction());
 }
 
 }  // namespace aio

@@ -55,7 +55,8 @@ std::optional<Evasion> GuardCommand(const Pose2& pose, const Twist& velocity,
                                     const planning::EvasionConfig& config,
                                     const Twist& planned);
 
-// Sets the dynamic-obstacle prediction fields of `options` from `config`.
+// Sets the dynamic-obstacle prediction fields of `options` from `config`
+// (which must outlive them: options.social points into it).
 void SetPredictionOptions(const planning::EvasionConfig& config,
                           LocalObstacleSet::Options* options);
 

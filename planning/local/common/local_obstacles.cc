@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "planning/local/common/people_prediction.h"
+#include "planning/local/common/social_rollout.h"
+
 namespace aio {
 
 void LocalObstacleSet::Build(const LocalPlanInput& input,
@@ -17,6 +20,16 @@ void LocalObstacleSet::Build(const LocalPlanInput& input,
   for (size_t i = 0; i < dynamic_.size(); ++i) {
     speed_cap_[i] = std::max(dynamic_[i].velocity.norm(),
                              options.max_predicted_speed_mps);
+  }
+  rolled_.clear();
+  rolled_out_.assign(dynamic_.size(), 0);
+  if (options.social != nullptr && !dynamic_.empty() && options.social_step_s > 0.0) {
+    const int steps = std::max(
+        1, static_cast<int>(std::lround(options.social_horizon_s / options.social_step_s)));
+    rolled_ = SocialRollout(dynamic_, input.costmap, *options.social, options.social_step_s, steps);
+    for (size_t i = 0; i < dynamic_.size(); ++i) {
+      rolled_out_[i] = dynamic_[i].velocity.norm() >= PeoplePrediction::kWalkingMps;
+    }
   }
   const Vec2 robot = input.pose.position();
   const double r2 = options.search_radius_m * options.search_radius_m;
@@ -158,6 +171,17 @@ double LocalObstacleSet::DynamicClearance(const Vec2& q, double t,
 
 Vec2 LocalObstacleSet::Predicted(int i, double t) const {
   const DynamicObstacle& o = dynamic_[i];
+  if (!rolled_.empty() && rolled_out_[i]) {
+    // Linear between the rollout's steps (step 0: now), then on at the
+    // last step's velocity.
+    const double h = options_.social_step_s;
+    const int last = static_cast<int>(rolled_.size());
+    const double u = std::max(0.0, t) / h;
+    const int k = std::min(static_cast<int>(u), last - 1);
+    const Vec2 a = k == 0 ? o.position : rolled_[k - 1][i];
+    const Vec2& b = rolled_[k][i];
+    return a + (u - k) * (b - a);
+  }
   const double ta = std::min(t, options_.acceleration_horizon_s);
   if (ta <= 0.0) return o.position + t * o.velocity;
   Vec2 v_end = o.velocity + ta * o.acceleration;

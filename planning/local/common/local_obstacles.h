@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "planning/local/common/social_prediction.pb.h"
 #include "planning/local/local_planner.h"
 
 namespace aio {
@@ -33,6 +34,12 @@ class LocalObstacleSet {
     // max_predicted_speed_mps)), then the velocity is held.
     double acceleration_horizon_s = 0.0;
     double max_predicted_speed_mps = 1.2;
+    // Set (borrowed): the people walking are predicted by a social-force
+    // rollout of everyone (SocialRollout) over social_horizon_s in steps of
+    // social_step_s, then at their last predicted velocity.
+    const planning::SocialPrediction* social = nullptr;
+    double social_horizon_s = 3.0;
+    double social_step_s = 0.1;
   };
 
   // `input` must be valid (non-null pointers), as LocalPlanner::Plan ensures.
@@ -88,6 +95,10 @@ class LocalObstacleSet {
   std::vector<DynamicObstacle> dynamic_;
   // Per dynamic obstacle: max(|velocity|, max_predicted_speed_mps).
   std::vector<double> speed_cap_;
+  // Options::social: rolled_[k][i], dynamic obstacle i at (k + 1) steps;
+  // rolled_out_[i]: whether i's prediction is the rollout (walking).
+  std::vector<std::vector<Vec2>> rolled_;
+  std::vector<char> rolled_out_;
   // Scratch for BuildIndex.
   std::vector<Vec2> raw_points_;
   std::vector<double> raw_radii_;

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "absl/strings/str_cat.h"
 #include "planning/local/common/people_prediction.h"
+#include "planning/local/config_check.h"
 
 namespace aio {
 namespace {
@@ -44,6 +47,26 @@ Vec2 Push(size_t i, const std::vector<DynamicObstacle>& people, const std::vecto
 }
 
 }  // namespace
+
+absl::Status CheckSocialPrediction(absl::string_view section,
+                                   const planning::SocialPrediction& sp) {
+  const std::string name = absl::StrCat(section, ".social_prediction");
+  const absl::Status checks[] = {
+      CheckConfigField(name, sp.relaxation_s() > 0.0, "relaxation_s", sp.relaxation_s(), "> 0"),
+      CheckConfigField(name, sp.social_factor() >= 0.0, "social_factor", sp.social_factor(),
+                       ">= 0"),
+      CheckConfigField(name, sp.social_strength() >= 0.0, "social_strength",
+                       sp.social_strength(), ">= 0"),
+      CheckConfigField(name, sp.social_range_m() > 0.0, "social_range_m", sp.social_range_m(),
+                       "> 0"),
+      CheckConfigField(name, sp.wall_factor() >= 0.0, "wall_factor", sp.wall_factor(), ">= 0"),
+      CheckConfigField(name, sp.wall_sigma_m() > 0.0, "wall_sigma_m", sp.wall_sigma_m(), "> 0"),
+      CheckConfigField(name, sp.max_wish_mps() > 0.0, "max_wish_mps", sp.max_wish_mps(), "> 0"),
+      CheckConfigField(name, sp.observed_period_s() > 0.0, "observed_period_s",
+                       sp.observed_period_s(), "> 0"),
+  };
+  return FirstError(checks);
+}
 
 std::vector<Vec2> TellWishes(const std::vector<DynamicObstacle>& people, const Costmap* map,
                              const planning::SocialPrediction& params) {

@@ -17,11 +17,18 @@
 
 #include <vector>
 
+#include "absl/status/status.h"
+#include "absl/strings/string_view.h"
 #include "core/geometry.h"
 #include "perception/costmap.h"
 #include "planning/local/common/social_prediction.pb.h"
 
 namespace aio {
+
+// OK, or the first field of `model` out of range, named
+// "<section>.social_prediction.<field> = <value>: must be <rule>".
+absl::Status CheckSocialPrediction(absl::string_view section,
+                                   const planning::SocialPrediction& model);
 
 // Each person's wish: their velocity now, or (model.infer_wish) told from
 // how they moved over the last model.observed_period_s, undoing the model's

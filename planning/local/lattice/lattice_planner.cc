@@ -48,7 +48,6 @@ double Approach(double value, double target, double max_step) {
 absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
     const proto::LocalPlannerConfig& config, const RobotModel& robot) {
   const planning::LatticeConfig& c = config.lattice();
-  const planning::SocialPrediction& sp = c.social_prediction();
   constexpr absl::string_view kName = "lattice";
   const absl::Status checks[] = {
       CheckConfigField(kName, c.step_s() > 0.0, "step_s", c.step_s(), "> 0"),
@@ -110,24 +109,9 @@ absl::StatusOr<std::unique_ptr<LocalPlanner>> LatticePlanner::Create(
                        ">= 0"),
       CheckConfigField(kName, c.traffic_memory_s() > 0.0, "traffic_memory_s",
                        c.traffic_memory_s(), "> 0"),
-      CheckConfigField(kName, sp.relaxation_s() > 0.0, "social_prediction.relaxation_s",
-                       sp.relaxation_s(), "> 0"),
-      CheckConfigField(kName, sp.social_factor() >= 0.0, "social_prediction.social_factor",
-                       sp.social_factor(), ">= 0"),
-      CheckConfigField(kName, sp.social_strength() >= 0.0, "social_prediction.social_strength",
-                       sp.social_strength(), ">= 0"),
-      CheckConfigField(kName, sp.social_range_m() > 0.0, "social_prediction.social_range_m",
-                       sp.social_range_m(), "> 0"),
-      CheckConfigField(kName, sp.wall_factor() >= 0.0, "social_prediction.wall_factor",
-                       sp.wall_factor(), ">= 0"),
-      CheckConfigField(kName, sp.wall_sigma_m() > 0.0, "social_prediction.wall_sigma_m",
-                       sp.wall_sigma_m(), "> 0"),
-      CheckConfigField(kName, sp.max_wish_mps() > 0.0, "social_prediction.max_wish_mps",
-                       sp.max_wish_mps(), "> 0"),
-      CheckConfigField(kName, sp.observed_period_s() > 0.0, "social_prediction.observed_period_s",
-                       sp.observed_period_s(), "> 0"),
   };
   if (absl::Status s = FirstError(checks); !s.ok()) return s;
+  if (absl::Status s = CheckSocialPrediction(kName, c.social_prediction()); !s.ok()) return s;
   return std::unique_ptr<LocalPlanner>(
       new LatticePlanner(LocalPlannerLabel(config), robot, c));
 }

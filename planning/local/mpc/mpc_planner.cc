@@ -113,7 +113,7 @@ MpcPlanner::MpcPlanner(std::string name, const RobotModel& robot,
   obstacle_options_.bucket_size_m = config.obstacle_bucket_size_m();
   obstacle_options_.dynamic_exclusion_margin_m =
       config.dynamic_obstacle_scan_exclusion_margin_m();
-  SetPredictionOptions(config.evasion(), &obstacle_options_);
+  SetPredictionOptions(config_.evasion(), &obstacle_options_);
 }
 
 std::vector<double> MpcPlanner::PurePursuit(const LocalPlanInput& input,

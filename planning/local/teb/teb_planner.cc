@@ -162,7 +162,7 @@ TebPlanner::TebPlanner(std::string name, const RobotModel& robot,
           : -1.0;
   obstacle_options_.include_dynamic_obstacles =
       config.include_dynamic_obstacles();
-  SetPredictionOptions(config.evasion(), &obstacle_options_);
+  SetPredictionOptions(config_.evasion(), &obstacle_options_);
 }
 
 void TebPlanner::Reset() { band_.Clear(); }

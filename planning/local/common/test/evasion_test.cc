@@ -181,6 +181,12 @@ TEST(EvasionTest, BadConfigIsNamed) {
   config.set_heading_samples(-1);
   EXPECT_NE(CheckEvasionConfig("teb", config).message().find("heading_samples = -1"),
             std::string::npos);
+  config.set_heading_samples(16);
+  config.mutable_social_prediction()->set_relaxation_s(0.0);
+  EXPECT_NE(CheckEvasionConfig("mpc", config)
+                .message()
+                .find("mpc.evasion.social_prediction.relaxation_s = 0"),
+            std::string::npos);
 }
 
 }  // namespace

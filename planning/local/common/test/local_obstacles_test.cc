@@ -131,5 +131,50 @@ TEST(LocalObstacleSetTest, ScanPointsOfTrackedObstaclesAreDropped) {
   EXPECT_NEAR(d, 0.1, 0.01);
 }
 
+// Two people walking at each other 0.3 m off one line: held velocities
+// pass through each other; the social rollout keeps them apart, pushed
+// sideways, and someone standing stays where they are.
+TEST(LocalObstacleSetTest, SocialPredictionHasPeopleStepRoundEachOther) {
+  OccupancyGrid grid = MakeEmptyGrid(100, 100, 0.1, true);
+  auto scene = MakeScene(grid, {1.0, 1.0, 0.0}, {2.0, 1.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  DynamicObstacle left, right, standing;
+  left.position = Vec2(3.0, 5.0);
+  left.velocity = Vec2(1.0, 0.0);
+  right.position = Vec2(7.0, 5.3);
+  right.velocity = Vec2(-1.0, 0.0);
+  standing.position = Vec2(5.0, 8.0);
+  left.radius = right.radius = standing.radius = 0.3;
+  scene->obstacles = {left, right, standing};
+  LocalObstacleSet held, social;
+  LocalObstacleSet::Options options;
+  options.acceleration_horizon_s = 0.0;
+  held.Build(scene->Input(), options);
+  const planning::SocialPrediction model;
+  options.social = &model;
+  social.Build(scene->Input(), options);
+  // Held: they meet at x = 5 after 2 s, 0.3 m apart (overlapping).
+  EXPECT_NEAR((held.Predicted(0, 2.0) - held.Predicted(1, 2.0)).norm(), 0.3, 1e-9);
+  double closest = 1e9;
+  for (double t = 0.0; t <= 3.0; t += 0.05) {
+    closest = std::min(closest, (social.Predicted(0, t) - social.Predicted(1, t)).norm());
+  }
+  EXPECT_GT(closest, 0.45);
+  EXPECT_GT(social.Predicted(1, 2.0).y() - social.Predicted(0, 2.0).y(), 0.4);
+  // Still walking on towards each other's side.
+  EXPECT_GT(social.Predicted(0, 2.0).x(), 4.0);
+  EXPECT_LT(social.Predicted(1, 2.0).x(), 6.0);
+  // Now and between steps: continuous from the person's place.
+  EXPECT_NEAR((social.Predicted(0, 0.0) - left.position).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((social.Predicted(0, 0.05) - left.position).norm(), 0.05, 0.01);
+  // Past the rollout's horizon: on at the last velocity, not standing.
+  scene->obstacles = {left};
+  social.Build(scene->Input(), options);
+  EXPECT_NEAR((social.Predicted(0, 4.0) - social.Predicted(0, 3.0)).norm(), 1.0, 0.01);
+  scene->obstacles = {left, right, standing};
+  social.Build(scene->Input(), options);
+  EXPECT_NEAR((social.Predicted(2, 2.0) - standing.position).norm(), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace aio

@@ -45,6 +45,12 @@ TEST(MpcPlannerTest, RejectsBadConfigNamingTheField) {
   config = Config(MpcConfig::MINIMUM_TIME);
   config.mutable_mpc()->set_weight_obstacle(-1.0);
   EXPECT_FALSE(CreateLocalPlanner(config, RobotModel()).ok());
+  config = Config(MpcConfig::MINIMUM_TIME);
+  config.mutable_mpc()->mutable_evasion()->mutable_social_prediction()->set_wall_sigma_m(-1.0);
+  planner = CreateLocalPlanner(config, RobotModel());
+  ASSERT_FALSE(planner.ok());
+  EXPECT_NE(planner.status().message().find("mpc.evasion.social_prediction.wall_sigma_m = -1"),
+            std::string::npos);
 }
 
 TEST(MpcPlannerTest, RegisteredAsMpc) {
@@ -182,7 +188,9 @@ TEST(MpcPlannerTest, MinimumTimeStallsInFrontOfTheGapWithoutSqueezing) {
   EXPECT_GT(DriveThroughNarrowGap(no_squeeze).goal_distance_m, 2.5);
 }
 
-TEST_P(MpcObjectiveTest, AvoidsACrossingDisc) {
+// A person crossing the way, predicted by the social rollout (alone, they
+// walk on at their velocity) or by their velocity: avoided either way.
+void ExpectCrossingDiscAvoided(const proto::LocalPlannerConfig& config) {
   PlannerScene scene =
       Scene(MakeEmptyGrid(80, 80, 0.1, true), {1.0, 4.0, 0.0}, {7.0, 4.0, 0.0});
   DynamicObstacle disc;
@@ -191,7 +199,7 @@ TEST_P(MpcObjectiveTest, AvoidsACrossingDisc) {
   disc.radius = 0.3;
   scene.obstacles = {disc};
   scene.Rescan();
-  auto planner = Planner();
+  auto planner = MakeMpc(config);
   double min_gap = 1e9;
   for (int step = 0; step < 200; ++step) {
     auto result = planner->Plan(scene.Input());
@@ -203,6 +211,14 @@ TEST_P(MpcObjectiveTest, AvoidsACrossingDisc) {
   }
   EXPECT_GT(min_gap, 0.05);
   EXPECT_GT(scene.pose.x, 4.0);  // and got past it
+}
+
+TEST_P(MpcObjectiveTest, AvoidsACrossingDisc) { ExpectCrossingDiscAvoided(Config(GetParam())); }
+
+TEST_P(MpcObjectiveTest, WithTheSocialPredictionAvoidsACrossingDisc) {
+  proto::LocalPlannerConfig config = Config(GetParam());
+  config.mutable_mpc()->mutable_evasion()->mutable_social_prediction();
+  ExpectCrossingDiscAvoided(config);
 }
 
 TEST_P(MpcObjectiveTest, DetoursAroundObstacleSeenOnlyInTheScan) {
