@@ -71,7 +71,8 @@ const std::vector<std::string>& TrainSpecs() {
       "train_drl", "train_drl_finetune", "train_drl_protocol", "train_drl_protocol_finetune",
       "train_rlca", "train_cadrl", "train_aio", "train_aio_safe", "train_aio_wide_safe",
       "train_aio_paper", "train_drl_crowd", "train_rlca_crowd", "train_aio_drl_crowd",
-      "train_aio_stress", "train_aio_stress_rule", "train_aio_stress_goal4"};
+      "train_aio_stress", "train_aio_stress_rule", "train_aio_stress_goal4",
+      "train_aio_stress_social"};
   return *names;
 }
 
