@@ -55,6 +55,7 @@ cc_test(
         "//learning/models/aio:teb_drl_crowd",
         "//learning/models/aio:wide_safe",
         "//learning/models/aio:stress_goal4",
+        "//learning/models/aio:stress_social",
         "//learning/models/drl:drl_policy",
         "//learning/models/rlca:rlca_policy",
     ],

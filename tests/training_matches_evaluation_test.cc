@@ -216,5 +216,16 @@ TEST(TrainingMatchesEvaluation, StressSwitchOverTheLatticeIsIdentical) {
       "learning/models/aio/stress_goal4/switch_policy.pb");
 }
 
+TEST(TrainingMatchesEvaluation, StressSwitchOverTheSocialPairIsIdentical) {
+  ExpectSameEpisode(
+      "name: \"aio_learned_stress_social\" aio { switch { learned { model_path: "
+      "\"learning/models/aio/stress_social/switch_policy.pb\" } } "
+      "candidates { lattice { max_expansions: 24000 unforeseen_turn_weight: 1.0 "
+      "nudge_after_s: 5.0 social_prediction {} } } "
+      "candidates { mpc { evasion { social_prediction {} } } } }",
+      5, "kind: SWITCH scan_beams: 90 include_velocity: true",
+      "learning/models/aio/stress_social/switch_policy.pb");
+}
+
 }  // namespace
 }  // namespace aio

@@ -25,6 +25,7 @@ cc_library(
         "//learning/models/aio:teb_drl_crowd",
         "//learning/models/aio:wide_safe",
         "//learning/models/aio:stress_goal4",
+        "//learning/models/aio:stress_social",
     ],
     alwayslink = True,
     deps = [

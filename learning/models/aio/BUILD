@@ -47,6 +47,15 @@ filegroup(
     srcs = ["stress_goal4/switch_policy.pb"],
 )
 
+# The social lattice + the social MPC for the stress scenes (halls and
+# office among them), cloned from aio_rule_social_goal4
+# (experiments/specs/train_aio_stress_social.textproto): row
+# `aio_learned_stress_social` of experiments/specs/stress.textproto.
+filegroup(
+    name = "stress_social",
+    srcs = ["stress_social/switch_policy.pb"],
+)
+
 exports_files(glob([
     "*/train_spec.textproto",
     "*/metrics.csv",
