@@ -184,7 +184,8 @@ void SetPredictionOptions(const planning::EvasionConfig& config,
                           LocalObstacleSet::Options* options) {
   options->acceleration_horizon_s = config.prediction_acceleration_horizon_s();
   options->max_predicted_speed_mps = config.prediction_max_speed_mps();
-  options->social = config.has_social_prediction() ? &config.social_prediction() : nullptr;
+  options->social.reset();
+  if (config.has_social_prediction()) options->social = config.social_prediction();
   options->social_horizon_s = config.horizon_s();
   options->social_step_s = config.step_s();
 }

@@ -55,8 +55,7 @@ std::optional<Evasion> GuardCommand(const Pose2& pose, const Twist& velocity,
                                     const planning::EvasionConfig& config,
                                     const Twist& planned);
 
-// Sets the dynamic-obstacle prediction fields of `options` from `config`
-// (which must outlive them: options.social points into it).
+// Sets the dynamic-obstacle prediction fields of `options` from `config`.
 void SetPredictionOptions(const planning::EvasionConfig& config,
                           LocalObstacleSet::Options* options);
 

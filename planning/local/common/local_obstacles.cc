@@ -23,7 +23,7 @@ void LocalObstacleSet::Build(const LocalPlanInput& input,
   }
   rolled_.clear();
   rolled_out_.assign(dynamic_.size(), 0);
-  if (options.social != nullptr && !dynamic_.empty() && options.social_step_s > 0.0) {
+  if (options.social && !dynamic_.empty() && options.social_step_s > 0.0) {
     const int steps = std::max(
         1, static_cast<int>(std::lround(options.social_horizon_s / options.social_step_s)));
     rolled_ = SocialRollout(dynamic_, input.costmap, *options.social, options.social_step_s, steps);

@@ -12,6 +12,7 @@
 //
 // Build() reuses its buffers, so a planner keeps one set as a member.
 
+#include <optional>
 #include <vector>
 
 #include "core/geometry.h"
@@ -34,10 +35,11 @@ class LocalObstacleSet {
     // max_predicted_speed_mps)), then the velocity is held.
     double acceleration_horizon_s = 0.0;
     double max_predicted_speed_mps = 1.2;
-    // Set (borrowed): the people walking are predicted by a social-force
-    // rollout of everyone (SocialRollout) over social_horizon_s in steps of
-    // social_step_s, then at their last predicted velocity.
-    const planning::SocialPrediction* social = nullptr;
+    // Set: the people walking are predicted by a social-force rollout of
+    // everyone (SocialRollout) over social_horizon_s in steps of
+    // social_step_s, then at their last predicted velocity. Held by value,
+    // so that a planner's copy (LocalPlanner::Clone) owns its own.
+    std::optional<planning::SocialPrediction> social;
     double social_horizon_s = 3.0;
     double social_step_s = 0.1;
   };

@@ -150,8 +150,7 @@ TEST(LocalObstacleSetTest, SocialPredictionHasPeopleStepRoundEachOther) {
   LocalObstacleSet::Options options;
   options.acceleration_horizon_s = 0.0;
   held.Build(scene->Input(), options);
-  const planning::SocialPrediction model;
-  options.social = &model;
+  options.social = planning::SocialPrediction();
   social.Build(scene->Input(), options);
   // Held: they meet at x = 5 after 2 s, 0.3 m apart (overlapping).
   EXPECT_NEAR((held.Predicted(0, 2.0) - held.Predicted(1, 2.0)).norm(), 0.3, 1e-9);
