@@ -227,7 +227,7 @@ absl::Status Run() {
           wished = SocialRollout(people, &costmap, inferred, period, social_steps);
         }
         for (size_t i = 0; k % sample_every == 0 && i < people.size(); ++i) {
-          if (people[i].velocity.norm() < PeoplePrediction::kWalkingMps) continue;
+          if (!PeoplePrediction::Walking(people[i])) continue;
           const int person = static_cast<int>(i);
           for (size_t h = 0; h < horizons.size(); ++h) {
             std::vector<Pending>& at = pending[k + static_cast<int>(std::lround(horizons[h] / period))];

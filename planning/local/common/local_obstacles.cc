@@ -22,14 +22,10 @@ void LocalObstacleSet::Build(const LocalPlanInput& input,
                              options.max_predicted_speed_mps);
   }
   rolled_.clear();
-  rolled_out_.assign(dynamic_.size(), 0);
   if (options.social && !dynamic_.empty() && options.social_step_s > 0.0) {
     const int steps = std::max(
         1, static_cast<int>(std::lround(options.social_horizon_s / options.social_step_s)));
     rolled_ = SocialRollout(dynamic_, input.costmap, *options.social, options.social_step_s, steps);
-    for (size_t i = 0; i < dynamic_.size(); ++i) {
-      rolled_out_[i] = dynamic_[i].velocity.norm() >= PeoplePrediction::kWalkingMps;
-    }
   }
   const Vec2 robot = input.pose.position();
   const double r2 = options.search_radius_m * options.search_radius_m;
@@ -171,7 +167,7 @@ double LocalObstacleSet::DynamicClearance(const Vec2& q, double t,
 
 Vec2 LocalObstacleSet::Predicted(int i, double t) const {
   const DynamicObstacle& o = dynamic_[i];
-  if (!rolled_.empty() && rolled_out_[i]) {
+  if (!rolled_.empty() && PeoplePrediction::Walking(o)) {
     // Linear between the rollout's steps (step 0: now), then on at the
     // last step's velocity.
     const double h = options_.social_step_s;

@@ -97,10 +97,9 @@ class LocalObstacleSet {
   std::vector<DynamicObstacle> dynamic_;
   // Per dynamic obstacle: max(|velocity|, max_predicted_speed_mps).
   std::vector<double> speed_cap_;
-  // Options::social: rolled_[k][i], dynamic obstacle i at (k + 1) steps;
-  // rolled_out_[i]: whether i's prediction is the rollout (walking).
+  // Options::social: rolled_[k][i], dynamic obstacle i at (k + 1) steps
+  // (used for those walking).
   std::vector<std::vector<Vec2>> rolled_;
-  std::vector<char> rolled_out_;
   // Scratch for BuildIndex.
   std::vector<Vec2> raw_points_;
   std::vector<double> raw_radii_;

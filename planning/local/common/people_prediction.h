@@ -45,6 +45,9 @@ class PeoplePrediction {
   // People at least this fast are walking (have a heading); slower, they
   // stand or are held up.
   static constexpr double kWalkingMps = 0.25;
+  static bool Walking(const DynamicObstacle& person) {
+    return person.velocity.squaredNorm() >= kWalkingMps * kWalkingMps;
+  }
 
   PeoplePrediction(double hold_s, bool remember_turns, bool replay_history = false)
       : hold_s_(hold_s), remember_turns_(remember_turns), replay_history_(replay_history) {}

@@ -11,10 +11,6 @@
 namespace aio {
 namespace {
 
-bool Walking(const DynamicObstacle& p) {
-  return p.velocity.norm() >= PeoplePrediction::kWalkingMps;
-}
-
 // The others' and the walls' push on person i, everyone at `x`.
 Vec2 Push(size_t i, const std::vector<DynamicObstacle>& people, const std::vector<Vec2>& x,
           const Costmap* map, const planning::SocialPrediction& params) {
@@ -81,7 +77,7 @@ std::vector<Vec2> TellWishes(const std::vector<DynamicObstacle>& people, const C
   std::vector<Vec2> before(n);
   for (size_t i = 0; i < n; ++i) before[i] = people[i].position - period * people[i].velocity;
   for (size_t i = 0; i < n; ++i) {
-    if (!Walking(people[i])) continue;
+    if (!PeoplePrediction::Walking(people[i])) continue;
     const Vec2 v_before = people[i].velocity - period * people[i].acceleration;
     const Vec2 u = v_before + params.relaxation_s() *
                                   (people[i].acceleration - Push(i, people, before, map, params));
@@ -111,12 +107,12 @@ std::vector<std::vector<Vec2>> SocialRollout(const std::vector<DynamicObstacle>&
   std::vector<std::vector<Vec2>> out(steps, std::vector<Vec2>(n));
   for (int k = 0; k < steps; ++k) {
     for (size_t i = 0; i < n; ++i) {
-      acc[i] = Walking(people[i])
+      acc[i] = PeoplePrediction::Walking(people[i])
                    ? Vec2((wish[i] - v[i]) / params.relaxation_s() + Push(i, people, x, map, params))
                    : Vec2::Zero();
     }
     for (size_t i = 0; i < n; ++i) {
-      if (Walking(people[i])) {
+      if (PeoplePrediction::Walking(people[i])) {
         v[i] += h * acc[i];
         const double speed = v[i].norm();
         if (speed > cap[i]) v[i] *= cap[i] / speed;

@@ -566,7 +566,7 @@ LocalPlanResult LatticePlanner::DoPlan(const LocalPlanInput& input) {
     } else {
       tracks.push_back(prediction_.Predict(all, q, &foreseen));
       if (!foreseen && !social.empty() &&
-          all[q].velocity.norm() >= PeoplePrediction::kWalkingMps) {
+          PeoplePrediction::Walking(all[q])) {
         PeoplePrediction::Track& track = tracks.back();
         track.assign(1, {0.0, all[q].position});
         for (size_t k = 0; k < social.size(); ++k) {
