@@ -188,6 +188,12 @@ Vec2 LocalObstacleSet::Predicted(int i, double t) const {
   return o.position + 0.5 * ta * (o.velocity + v_end) + (t - ta) * v_end;
 }
 
+Vec2 LocalObstacleSet::CostPredicted(int i, double t) const {
+  if (options_.social) return Predicted(i, t);
+  const DynamicObstacle& o = dynamic_[i];
+  return o.position + t * o.velocity;
+}
+
 void LocalObstacleSet::NearestLeftRight(const Vec2& q, double heading,
                                         double max_dist_m, int* left,
                                         int* right) const {

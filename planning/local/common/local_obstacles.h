@@ -74,6 +74,12 @@ class LocalObstacleSet {
   // Where dynamic obstacle dynamic()[i] is predicted to be t seconds from
   // now.
   Vec2 Predicted(int i, double t) const;
+  // Where TEB's and MPC's optimiser costs put dynamic()[i] at t: Predicted
+  // when Options::social is set (so the plan is shaped by the same
+  // prediction it is checked against), else at constant velocity (the
+  // original planners' model; the acceleration prediction is for the
+  // checks and the evasive layer only).
+  Vec2 CostPredicted(int i, double t) const;
 
   // The nearest points left and right of the line through q along
   // `heading` (rad) within max_dist_m (surface distance); -1 when none.

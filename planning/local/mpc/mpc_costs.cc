@@ -145,8 +145,9 @@ void MpcStateCost::ObstacleResiduals(int i, const Vec2& p,
   const int slots = c.dynamic_obstacles_per_step();
   std::vector<std::pair<double, Vec2>> near;  // clearance, direction
   if (time <= c.dynamic_obstacle_prediction_horizon_s()) {
-    for (const DynamicObstacle& o : obs.dynamic()) {
-      const Vec2 rel = p - (o.position + time * o.velocity);
+    for (int k = 0; k < static_cast<int>(obs.dynamic().size()); ++k) {
+      const DynamicObstacle& o = obs.dynamic()[k];
+      const Vec2 rel = p - obs.CostPredicted(k, time);
       const double norm = std::max(rel.norm(), 1e-9);
       const double d = norm - o.radius - t_.footprint_radius;
       if (d < c.obstacle_cutoff_dist_m()) near.push_back({d, rel / norm});

@@ -60,7 +60,6 @@ class TebOptimizer::Builder {
   }
 
  private:
-  static inline const std::vector<DynamicObstacle> kNone;
 
   double* K(int i) { return knots_ + kKnotSize * i; }
 
@@ -155,9 +154,10 @@ class TebOptimizer::Builder {
     const bool predict = t <= c_.dynamic_obstacle_prediction_horizon_s();
     const double cutoff =
         c_.dynamic_obstacle_association_dist_m() + robot_.radius_m;
-    for (const DynamicObstacle& o :
-         predict ? in_.obstacles->dynamic() : kNone) {
-      const Vec2 predicted = o.position + t * o.velocity;
+    const int n = predict ? static_cast<int>(in_.obstacles->dynamic().size()) : 0;
+    for (int k = 0; k < n; ++k) {
+      const DynamicObstacle& o = in_.obstacles->dynamic()[k];
+      const Vec2 predicted = in_.obstacles->CostPredicted(k, t);
       if ((predicted - pos).norm() - o.radius > cutoff) continue;
       cost->AddPoseObstacle({predicted, o.radius, dynamics_});
     }

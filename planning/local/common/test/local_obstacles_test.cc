@@ -175,5 +175,37 @@ TEST(LocalObstacleSetTest, SocialPredictionHasPeopleStepRoundEachOther) {
   EXPECT_NEAR((social.Predicted(2, 2.0) - standing.position).norm(), 0.0, 1e-12);
 }
 
+TEST(LocalObstacleSetTest, CostsUseTheSocialPredictionOnlyWhenSet) {
+  auto scene = MakeScene(MakeEmptyGrid(100, 100, 0.1, true), {1.0, 1.0, 0.0},
+                         {2.0, 1.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  DynamicObstacle left, right;
+  left.position = Vec2(3.0, 5.0);
+  left.velocity = Vec2(1.0, 0.0);
+  left.acceleration = Vec2(0.0, 2.0);
+  right.position = Vec2(7.0, 5.3);
+  right.velocity = Vec2(-1.0, 0.0);
+  left.radius = right.radius = 0.3;
+  scene->obstacles = {left, right};
+  LocalObstacleSet set;
+  LocalObstacleSet::Options options;
+  options.acceleration_horizon_s = 0.5;
+  set.Build(scene->Input(), options);
+  // The checks turn with the acceleration; the costs keep the original
+  // constant-velocity model.
+  EXPECT_GT(set.Predicted(0, 2.0).y(), 5.2);
+  EXPECT_NEAR((set.CostPredicted(0, 2.0) - Vec2(5.0, 5.0)).norm(), 0.0, 1e-12);
+  // With the social model the costs see what the checks see: the two
+  // stepping round each other.
+  options.social = planning::SocialPrediction();
+  set.Build(scene->Input(), options);
+  for (double t : {0.0, 0.45, 1.0, 2.0, 3.5}) {
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR((set.CostPredicted(i, t) - set.Predicted(i, t)).norm(), 0.0, 1e-12);
+    }
+  }
+  EXPECT_GT((set.CostPredicted(0, 2.0) - set.CostPredicted(1, 2.0)).norm(), 0.45);
+}
+
 }  // namespace
 }  // namespace aio

@@ -132,6 +132,51 @@ INSTANTIATE_TEST_SUITE_P(Objectives, MpcStateCostTest,
                          ::testing::Values(MpcConfig::MINIMUM_TIME,
                                            MpcConfig::QUADRATIC));
 
+// With the social prediction the dynamic terms are taken at the obstacle
+// set's CostPredicted places: two people who would meet on the robot's way
+// step round each other, so the residuals differ from the constant-velocity
+// ones, and the Jacobian (the prediction does not depend on the controls)
+// still matches.
+TEST(MpcStateCostTest, DynamicTermsFollowTheSocialPrediction) {
+  auto scene = test_support::MakeScene(test_support::MakeEmptyGrid(100, 100, 0.1, true),
+                                       {4.0, 4.0, 1.2}, {5.5, 6.5, 0.0});
+  ASSERT_TRUE(scene.ok());
+  DynamicObstacle left, right;
+  left.position = Vec2(3.0, 5.0);
+  left.velocity = Vec2(1.0, 0.0);
+  right.position = Vec2(7.0, 5.1);
+  right.velocity = Vec2(-1.0, 0.0);
+  left.radius = right.radius = 0.3;
+  scene->obstacles = {left, right};
+  scene->Rescan();
+  const PathWindow path(scene->pose, scene->path, scene->subgoal, 4.0);
+  std::vector<double> residuals[2];
+  for (int social = 0; social < 2; ++social) {
+    LocalObstacleSet obstacles;
+    LocalObstacleSet::Options options;
+    if (social) options.social = planning::SocialPrediction();
+    obstacles.Build(scene->Input(), options);
+    StateTerms terms;
+    terms.start = scene->pose;
+    terms.steps = 10;
+    terms.obstacles = &obstacles;
+    terms.path = &path;
+    terms.goal = path.end();
+    const MpcStateCost cost(terms);
+    std::vector<double> u(20);
+    for (int k = 0; k < 10; ++k) u[2 * k] = 0.25, u[2 * k + 1] = 0.05;
+    residuals[social].resize(cost.num_residuals());
+    const std::vector<const double*> blocks = Blocks(u);
+    ASSERT_TRUE(cost.Evaluate(blocks.data(), residuals[social].data(), nullptr));
+    if (social) ExpectJacobianMatches(cost, u, 1e-4);
+  }
+  double diff = 0.0;
+  for (size_t i = 0; i < residuals[0].size(); ++i) {
+    diff += std::abs(residuals[0][i] - residuals[1][i]);
+  }
+  EXPECT_GT(diff, 1e-3);
+}
+
 TEST(MpcControlCostTest, PenalisesAccelerationBeyondLimits) {
   MpcConfig config;
   config.set_objective(MpcConfig::QUADRATIC);
