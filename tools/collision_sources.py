@@ -17,7 +17,12 @@ With --people, also one line per collision onset with a person: when, who,
 their speed and where they came from (bearing off the robot's heading, 0 =
 ahead, 180 = behind), the robot's speed, and how far from where they were a
 constant-velocity prediction made 1, 2 and 3 s before put them (metres: a
-small number is someone walking straight, a large one someone who turned).
+small number is someone walking straight, a large one someone who turned),
+and a table per planner and world of how those onsets came about (shares):
+the person from behind (bearing beyond +-120 deg), the robot driving ahead
+(v > 0.2 m/s), and the person off where a constant-velocity prediction made
+2 s before put them by more than 0.5 m (turned, or started walking, within
+2 s of the contact).
 """
 
 import collections
@@ -98,6 +103,19 @@ def person_onsets(path):
     return out
 
 
+def anatomy(person_rows):
+    """Shares of the onsets (person_onsets rows): from behind, the robot
+    driving ahead, off the 2 s constant-velocity prediction by > 0.5 m (a
+    missing record 2 s before counts as off: the episode had just begun)."""
+    n = len(person_rows)
+    if n == 0:
+        return 0, math.nan, math.nan, math.nan
+    behind = sum(abs(o["bearing_deg"]) > 120.0 for o in person_rows)
+    driving = sum(o["robot_v_mps"] > 0.2 for o in person_rows)
+    off = sum(not (o["cv_error_m"][1] <= 0.5) for o in person_rows)
+    return n, behind / n, driving / n, off / n
+
+
 def main(argv):
     if len(argv) < 2:
         print(__doc__.strip(), file=sys.stderr)
@@ -106,6 +124,7 @@ def main(argv):
     argv = [a for a in argv if a != "--people"]
     table = collections.OrderedDict()
     lines = []
+    kinds = collections.OrderedDict()  # (planner, world) -> person onsets
     for run in argv[1:]:
         files = sorted(glob.glob(os.path.join(run, "trajectories", "*.csv")))
         files = [f for f in files if not f.endswith("_agents.csv")]
@@ -122,7 +141,9 @@ def main(argv):
             key = (planner, int(m["world_index"]), m["world"])
             wall, people = onsets(path)
             if detail:
-                for o in person_onsets(path):
+                found = person_onsets(path)
+                kinds.setdefault((planner, m["world"]), []).extend(found)
+                for o in found:
                     lines.append(
                         f"| {planner} | {m['world']} {m['agents']} | {int(m['episode'])} | "
                         f"{o['time_s']:.1f} | {o['agent']} | {o['speed_mps']:.2f} | "
@@ -150,6 +171,13 @@ def main(argv):
               "| robot v (m/s) | constant-velocity error from 1 / 2 / 3 s before (m) |")
         print("|---|---|---|---|---|---|---|---|---|")
         print("\n".join(lines))
+        print()
+        print("| planner | world | onsets with people | from behind | robot driving ahead "
+              "| off the 2 s constant-velocity prediction by > 0.5 m |")
+        print("|---|---|---|---|---|---|")
+        for (planner, world), found in kinds.items():
+            n, behind, driving, off = anatomy(found)
+            print(f"| {planner} | {world} | {n} | {behind:.2f} | {driving:.2f} | {off:.2f} |")
     return 0
 
 

@@ -61,6 +61,16 @@ class PersonOnsetsTest(unittest.TestCase):
         self.assertAlmostEqual(onsets[0]["bearing_deg"], 0.0, delta=1.0)
         self.assertGreater(onsets[0]["cv_error_m"][1], 1.0)  # from 2 s before
 
+    def test_anatomy_counts_behind_driving_and_turned(self):
+        rows = [
+            {"bearing_deg": 170.0, "robot_v_mps": 0.3, "cv_error_m": [0.0, 0.1, 0.2]},
+            {"bearing_deg": -150.0, "robot_v_mps": 0.3, "cv_error_m": [0.2, 1.4, 2.0]},
+            {"bearing_deg": 10.0, "robot_v_mps": -0.15, "cv_error_m": [0.1, float("nan"), float("nan")]},
+            {"bearing_deg": 90.0, "robot_v_mps": 0.0, "cv_error_m": [0.0, 0.5, 0.9]},
+        ]
+        self.assertEqual(sources.anatomy(rows), (4, 0.5, 0.5, 0.5))
+        self.assertEqual(sources.anatomy([])[0], 0)
+
     def test_a_wall_is_no_person(self):
         with tempfile.TemporaryDirectory() as d:
             path = episode(d, lambda t: (4.0, 0.0), lambda t: (9.0, 0.0, 0.0, 0.0), hit_at=30)
