@@ -154,6 +154,16 @@ Path2 StraightPath(const Pose2& from, const Pose2& to, double spacing_m) {
   return path;
 }
 
+std::vector<DynamicObstacle> WalkersHeadOn(double y, double offset_m) {
+  DynamicObstacle left, right;
+  left.position = Vec2(3.0, y);
+  left.velocity = Vec2(1.0, 0.0);
+  right.position = Vec2(7.0, y + offset_m);
+  right.velocity = Vec2(-1.0, 0.0);
+  left.radius = right.radius = 0.3;
+  return {left, right};
+}
+
 bool SameTrajectory(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i) {

@@ -39,6 +39,11 @@ Pose2 IntegrateUnicycle(const Pose2& pose, const Twist& twist, double dt_s);
 // along the line.
 Path2 StraightPath(const Pose2& from, const Pose2& to, double spacing_m);
 
+// Two people of radius 0.3 walking head-on at 1 m/s along y = `y`: one
+// from (3, y) towards +x, the other from (7, y + offset_m) towards -x (they
+// meet at x = 5 after 2 s).
+std::vector<DynamicObstacle> WalkersHeadOn(double y, double offset_m);
+
 // Whether two planned trajectories are the same poses (within 1e-9 m).
 bool SameTrajectory(const std::vector<Pose2>& a, const std::vector<Pose2>& b);
 

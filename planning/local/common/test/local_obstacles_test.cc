@@ -138,14 +138,12 @@ TEST(LocalObstacleSetTest, SocialPredictionHasPeopleStepRoundEachOther) {
   OccupancyGrid grid = MakeEmptyGrid(100, 100, 0.1, true);
   auto scene = MakeScene(grid, {1.0, 1.0, 0.0}, {2.0, 1.0, 0.0});
   ASSERT_TRUE(scene.ok());
-  DynamicObstacle left, right, standing;
-  left.position = Vec2(3.0, 5.0);
-  left.velocity = Vec2(1.0, 0.0);
-  right.position = Vec2(7.0, 5.3);
-  right.velocity = Vec2(-1.0, 0.0);
+  const std::vector<DynamicObstacle> walkers = test_support::WalkersHeadOn(5.0, 0.3);
+  const DynamicObstacle& left = walkers[0];
+  DynamicObstacle standing;
   standing.position = Vec2(5.0, 8.0);
-  left.radius = right.radius = standing.radius = 0.3;
-  scene->obstacles = {left, right, standing};
+  standing.radius = 0.3;
+  scene->obstacles = {walkers[0], walkers[1], standing};
   LocalObstacleSet held, social;
   LocalObstacleSet::Options options;
   options.acceleration_horizon_s = 0.0;
@@ -170,7 +168,7 @@ TEST(LocalObstacleSetTest, SocialPredictionHasPeopleStepRoundEachOther) {
   scene->obstacles = {left};
   social.Build(scene->Input(), options);
   EXPECT_NEAR((social.Predicted(0, 4.0) - social.Predicted(0, 3.0)).norm(), 1.0, 0.01);
-  scene->obstacles = {left, right, standing};
+  scene->obstacles = {walkers[0], walkers[1], standing};
   social.Build(scene->Input(), options);
   EXPECT_NEAR((social.Predicted(2, 2.0) - standing.position).norm(), 0.0, 1e-12);
 }
@@ -179,14 +177,8 @@ TEST(LocalObstacleSetTest, CostsUseTheSocialPredictionOnlyWhenSet) {
   auto scene = MakeScene(MakeEmptyGrid(100, 100, 0.1, true), {1.0, 1.0, 0.0},
                          {2.0, 1.0, 0.0});
   ASSERT_TRUE(scene.ok());
-  DynamicObstacle left, right;
-  left.position = Vec2(3.0, 5.0);
-  left.velocity = Vec2(1.0, 0.0);
-  left.acceleration = Vec2(0.0, 2.0);
-  right.position = Vec2(7.0, 5.3);
-  right.velocity = Vec2(-1.0, 0.0);
-  left.radius = right.radius = 0.3;
-  scene->obstacles = {left, right};
+  scene->obstacles = test_support::WalkersHeadOn(5.0, 0.3);
+  scene->obstacles[0].acceleration = Vec2(0.0, 2.0);
   LocalObstacleSet set;
   LocalObstacleSet::Options options;
   options.acceleration_horizon_s = 0.5;

@@ -141,13 +141,7 @@ TEST(MpcStateCostTest, DynamicTermsFollowTheSocialPrediction) {
   auto scene = test_support::MakeScene(test_support::MakeEmptyGrid(100, 100, 0.1, true),
                                        {4.0, 4.0, 1.2}, {5.5, 6.5, 0.0});
   ASSERT_TRUE(scene.ok());
-  DynamicObstacle left, right;
-  left.position = Vec2(3.0, 5.0);
-  left.velocity = Vec2(1.0, 0.0);
-  right.position = Vec2(7.0, 5.1);
-  right.velocity = Vec2(-1.0, 0.0);
-  left.radius = right.radius = 0.3;
-  scene->obstacles = {left, right};
+  scene->obstacles = test_support::WalkersHeadOn(5.0, 0.1);
   scene->Rescan();
   const PathWindow path(scene->pose, scene->path, scene->subgoal, 4.0);
   std::vector<double> residuals[2];
