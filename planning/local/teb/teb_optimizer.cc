@@ -60,7 +60,6 @@ class TebOptimizer::Builder {
   }
 
  private:
-
   double* K(int i) { return knots_ + kKnotSize * i; }
 
   // Knot 0: only its interval is free (the robot's pose is given). Last

@@ -26,9 +26,9 @@ double MinPredictedClearance(const TimedElasticBand& band,
 }
 
 TimedElasticBand OptimizeWith(const planning::TebConfig& config,
-                              const PlannerScene& scene) {
+                              const PlannerScene& scene,
+                              LocalObstacleSet::Options options = {}) {
   LocalObstacleSet obstacles;
-  LocalObstacleSet::Options options;
   options.include_dynamic_obstacles = config.include_dynamic_obstacles();
   obstacles.Build(scene.Input(), options);
   TimedElasticBand band;
@@ -63,6 +63,29 @@ TEST(TebOptimizerTest, AvoidsPredictedPositionsOfCrossingDisc) {
   const TimedElasticBand blind = OptimizeWith(config, *scene);
   EXPECT_LT(MinPredictedClearance(blind, disc), 0.0);
   EXPECT_GT(MinPredictedClearance(aware, disc), 0.1);
+}
+
+// The pose-obstacle edges take the people where the obstacle set's
+// CostPredicted puts them: with the social prediction two walkers who meet
+// on the robot's way step round each other, and the band differs from the
+// one shaped by constant velocity.
+TEST(TebOptimizerTest, DynamicEdgesFollowTheSocialPrediction) {
+  auto scene = MakeScene(MakeEmptyGrid(100, 100, 0.1, true), {5.0, 3.2, 1.5708},
+                         {5.0, 7.0, 0.0});
+  ASSERT_TRUE(scene.ok());
+  scene->obstacles = test_support::WalkersHeadOn(5.0, 0.1);
+  scene->Rescan();
+  const planning::TebConfig config;
+  const TimedElasticBand held = OptimizeWith(config, *scene);
+  LocalObstacleSet::Options social;
+  social.social = planning::SocialPrediction();
+  const TimedElasticBand stepped = OptimizeWith(config, *scene, social);
+  bool same = held.size() == stepped.size();
+  for (int i = 0; same && i < held.size(); ++i) {
+    same = std::abs(held.pose(i)[0] - stepped.pose(i)[0]) +
+               std::abs(held.pose(i)[1] - stepped.pose(i)[1]) < 1e-6;
+  }
+  EXPECT_FALSE(same);
 }
 
 TEST(TebOptimizerTest, RespectsVelocityLimitsAndKinematicsInOpenSpace) {
